@@ -108,7 +108,8 @@ constexpr std::array kAttitudes{
 constexpr std::array kForcedKinds{
     Choice<ForcedMotionSettings::Kind>{"pitch", ForcedMotionSettings::Kind::Pitch},
     Choice<ForcedMotionSettings::Kind>{"plunge", ForcedMotionSettings::Kind::Plunge},
-    Choice<ForcedMotionSettings::Kind>{"pitch_plunge", ForcedMotionSettings::Kind::PitchPlunge}};
+    Choice<ForcedMotionSettings::Kind>{"pitch_plunge", ForcedMotionSettings::Kind::PitchPlunge},
+    Choice<ForcedMotionSettings::Kind>{"yaw", ForcedMotionSettings::Kind::Yaw}};
 /// Degrees of freedom by name, in dynamics::Dof order (pitch: nose-up about -z).
 constexpr std::array<std::string_view, 6> kDofNames{"x", "y", "z", "roll", "yaw", "pitch"};
 constexpr std::array kGridMotions{Choice<bool>{"fixed", false}, Choice<bool>{"body", true}};
@@ -1115,10 +1116,14 @@ void CaseReader::read_motion(const Section& s, FlowCase& flow_case) const {
   read(s, "phase_deg", f.phase_deg, kAnyNumber);
   read(s, "plunge_amplitude", f.plunge_amplitude, kAnyNumber);
   read(s, "plunge_phase_deg", f.plunge_phase_deg, kAnyNumber);
-  const bool pitch = f.kind != ForcedMotionSettings::Kind::Plunge;
-  const bool plunge = f.kind != ForcedMotionSettings::Kind::Pitch;
+  using Kind = ForcedMotionSettings::Kind;
+  const bool yaw = f.kind == Kind::Yaw;
+  // Pitch and yaw drive the attitude (yaw holds the mean pitch), plunge the y translation.
+  const bool rotates = f.kind != Kind::Plunge;
+  const bool plunge = f.kind == Kind::Plunge || f.kind == Kind::PitchPlunge;
   const auto& dofs = motion.body.dofs;
-  if ((pitch && dofs[dynamics::RotationZ].mode == DofSettings::Mode::Free) ||
+  if ((rotates && dofs[dynamics::RotationZ].mode == DofSettings::Mode::Free) ||
+      (yaw && dofs[dynamics::RotationY].mode == DofSettings::Mode::Free) ||
       (plunge && dofs[dynamics::TranslationY].mode == DofSettings::Mode::Free)) {
     fail_key(s.mark, join_path(s.path, "kind"),
              "the forced motion drives a degree of freedom that body.dofs sets free");
@@ -1127,9 +1132,19 @@ void CaseReader::read_motion(const Section& s, FlowCase& flow_case) const {
   for (int k = dynamics::RotationX; k <= dynamics::RotationZ; ++k) {
     free_rotation = free_rotation || dofs[k].mode == DofSettings::Mode::Free;
   }
-  if (pitch && free_rotation) {
+  if (rotates && free_rotation) {
     fail_key(s.mark, join_path(s.path, "kind"),
-             "a forced pitch together with a free rotation is not supported");
+             fmt::format("a forced {} together with a free rotation is not supported",
+                         yaw ? "yaw" : "pitch"));
+  }
+  if (yaw && flow_case.freestream.beta_deg != 0.0) {
+    fail_key(s.mark, join_path(s.path, "kind"),
+             "a forced yaw oscillation is analysed about zero sideslip "
+             "(beta = -psi cos(alpha0)): freestream.beta_deg must be 0");
+  }
+  if (yaw && !(f.amplitude_deg > 0.0)) {
+    fail_key(s.mark, join_path(s.path, "amplitude_deg"),
+             "a forced yaw needs the yaw amplitude amplitude_deg > 0");
   }
   if (const Entry* periodicity = s.find("periodicity")) {
     read_periodicity(section(*periodicity), flow_case);
@@ -1145,7 +1160,7 @@ void CaseReader::read_periodicity(const Section& s, FlowCase& flow_case) const {
   read(s, "analysis_periods", p.analysis_periods, IntRange{2, 1000});
   if (flow_case.motion.forced.kind == ForcedMotionSettings::Kind::PitchPlunge) {
     fail_key(s.mark, s.path,
-             "a periodicity check needs motion.kind pitch or plunge (a pitch_plunge run is "
+             "a periodicity check needs motion.kind pitch, plunge or yaw (a pitch_plunge run is "
              "analysed as a pitch and a plunge run)");
   }
   if (flow_case.time.mode != TimeSettings::Mode::Unsteady) {

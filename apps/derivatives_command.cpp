@@ -20,7 +20,7 @@ namespace {
 
 struct DerivativesOptions {
   std::vector<std::string> histories;
-  std::string motion = "pitch";
+  std::string motion;  ///< empty: the case's motion.kind when it is one run's, else pitch
   std::optional<double> omega, k, reference_length, speed;
   std::optional<double> amplitude_deg, mean_deg, phase_deg;
   std::optional<double> plunge_amplitude, plunge_phase_deg;
@@ -197,14 +197,19 @@ int run_free(const DerivativesOptions& o, const CaseInfo& c, const std::string& 
   return 0;
 }
 
-int run_derivatives(const DerivativesOptions& o) {
+int run_derivatives(const DerivativesOptions& options) {
+  DerivativesOptions o = options;
+  const CaseInfo c = read_case(o);
+  if (o.motion.empty()) {
+    const bool single = c.kind && (*c.kind == "pitch" || *c.kind == "plunge" || *c.kind == "yaw");
+    o.motion = single && o.histories.size() == 1 ? *c.kind : "pitch";
+  }
   const bool pair = o.motion == "pitch_plunge";
   const std::size_t wanted = pair ? 2 : 1;
   if (o.histories.size() != wanted) {
     throw std::runtime_error(fmt::format("--motion {} takes {} history file(s), got {}", o.motion,
                                          wanted, o.histories.size()));
   }
-  const CaseInfo c = read_case(o);
   const std::string output =
       !o.output.empty()
           ? o.output
@@ -222,6 +227,8 @@ int run_derivatives(const DerivativesOptions& o) {
   plunge.kind = dynamics::ForcedMotion::Kind::Plunge;
   plunge.plunge_amplitude = o.plunge_amplitude.value_or(c.plunge_amplitude.value_or(0.0));
   if (pair) plunge.phase_deg = o.plunge_phase_deg.value_or(0.0);
+  dynamics::ForcedMotion yaw = pitch;
+  yaw.kind = dynamics::ForcedMotion::Kind::Yaw;
 
   dynamics::HarmonicSettings s;
   s.periods = o.periods;
@@ -236,7 +243,11 @@ int run_derivatives(const DerivativesOptions& o) {
         first, pitch, dynamics::without_held_rows(dynamics::read_history_csv(o.histories[1])),
         plunge, s);
   } else {
-    d = dynamics::extract_derivatives(first, o.motion == "pitch" ? pitch : plunge, s);
+    d = dynamics::extract_derivatives(first,
+                                      o.motion == "pitch" ? pitch
+                                      : o.motion == "yaw" ? yaw
+                                                          : plunge,
+                                      s);
   }
   const nlohmann::ordered_json j = derivatives_json(d, o.tolerance);
   write_json_atomically(output, j);
@@ -272,16 +283,18 @@ void add_derivatives_command(CLI::App& app, std::function<int()>& action) {
   auto o = std::make_shared<DerivativesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "derivatives",
-      "Dynamic stability derivatives from a forced-oscillation history (pitch, plunge, or a "
-      "pitch and a plunge run), or frequency and damping of a free oscillation "
+      "Dynamic stability derivatives from a forced-oscillation history (pitch, plunge, yaw, or "
+      "a pitch and a plunge run), or frequency and damping of a free oscillation "
       "(docs/derivatives.md)");
   cmd->add_option("history", o->histories,
                   "History CSV (history.csv of redyn run); pitch_plunge: the pitch run, then "
                   "the plunge run")
       ->required()
       ->expected(1, 2);
-  cmd->add_option("--motion", o->motion, "pitch (default), plunge, pitch_plunge or free")
-      ->check(CLI::IsMember({"pitch", "plunge", "pitch_plunge", "free"}));
+  cmd->add_option("--motion", o->motion,
+                  "pitch, plunge, yaw, pitch_plunge or free (default: the case's motion.kind "
+                  "when it is pitch, plunge or yaw, else pitch)")
+      ->check(CLI::IsMember({"pitch", "plunge", "yaw", "pitch_plunge", "free"}));
   cmd->add_option("--omega", o->omega, "Motion angular frequency, radians per time unit")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--k", o->k, "Reduced frequency omega L / (2 V) (instead of --omega)")
@@ -292,7 +305,8 @@ void add_derivatives_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--speed", o->speed, "Free-stream speed V (default: from the case)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--amplitude", o->amplitude_deg,
-                  "Pitch amplitude A, degrees (default: measured from the alpha_deg column)")
+                  "Pitch or yaw amplitude A, degrees (default: the case's, else measured from "
+                  "the alpha_deg column, or for yaw from theta_deg)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mean", o->mean_deg,
                   "Mean angle of attack alpha0, degrees (default: the case's freestream alpha)");

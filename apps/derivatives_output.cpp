@@ -55,14 +55,15 @@ nlohmann::ordered_json run_json(const dynamics::ForcedOscillationRun& run) {
   j["reference_length"] = m.reference_length;
   j["speed"] = m.speed;
   j["mean_alpha_deg"] = m.mean_alpha_deg;
-  if (m.kind == dynamics::ForcedMotion::Kind::Pitch) {
-    j["amplitude_deg"] = std::abs(run.dalpha) * kDegree;
-  } else {
+  if (m.kind == dynamics::ForcedMotion::Kind::Plunge) {
     j["plunge_amplitude"] = std::abs(run.dalpha) * m.speed / m.omega;
+  } else {
+    j["amplitude_deg"] = std::abs(run.dalpha) * kDegree;
   }
   j["phase_deg"] = m.phase_deg;
-  j["dalpha_reference"] = run.reference;
-  j["dalpha"] = {{"re", run.dalpha.real()}, {"im", run.dalpha.imag()}};
+  const bool yaw = m.kind == dynamics::ForcedMotion::Kind::Yaw;
+  j[yaw ? "dpsi_reference" : "dalpha_reference"] = run.reference;
+  j[yaw ? "dpsi" : "dalpha"] = {{"re", run.dalpha.real()}, {"im", run.dalpha.imag()}};
   j["periods_used"] = run.periods_used;
   if (!run.coefficients.empty()) {
     j["window"] = {run.coefficients[0].harmonics.start_time,

@@ -316,14 +316,14 @@ const std::vector<SweepAlias>& sweep_aliases() {
        "(mean) angle of attack, degrees; also the motion's mean_alpha_deg when the case has a "
        "motion section"},
       {"beta", {{"freestream.beta_deg", false}}, "sideslip angle, degrees"},
-      {"amplitude", {{"motion.amplitude_deg", false}}, "pitch amplitude, degrees"},
+      {"amplitude", {{"motion.amplitude_deg", false}}, "pitch or yaw amplitude, degrees"},
       {"k", {{"motion.k", false}}, "reduced frequency k = omega L_ref / (2 V)"},
       {"omega", {{"motion.omega", false}}, "motion angular frequency"},
       {"plunge_amplitude", {{"motion.plunge_amplitude", false}}, "plunge amplitude"},
       {"pivot",
        {{"body.reference_point", false}, {"loads.moment_point", false}},
        "pitch axis [x, y, z] (also the moment reference point)"},
-      {"motion", {{"motion.kind", false}}, "motion type: pitch, plunge, pitch_plunge"},
+      {"motion", {{"motion.kind", false}}, "motion type: pitch, plunge, pitch_plunge, yaw"},
       {"mesh", {{"mesh", false}}, "mesh file or generator spec"},
   };
   return aliases;

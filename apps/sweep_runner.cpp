@@ -392,7 +392,8 @@ SweepOutcome run_sweep(const SweepSettings& settings, const SweepPlan& plan,
       t.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       if (g_stop_signal != 0) continue;  // stopped by us: no marker
       const bool forced =
-          t.is_case && (t.run->motion_kind == "pitch" || t.run->motion_kind == "plunge");
+          t.is_case && (t.run->motion_kind == "pitch" || t.run->motion_kind == "plunge" ||
+                        t.run->motion_kind == "yaw");
       if (success && forced) {
         t.stage = 1;
         launch(t);

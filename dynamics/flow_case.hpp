@@ -204,8 +204,12 @@ struct PeriodicitySettings {
   friend bool operator==(const PeriodicitySettings&, const PeriodicitySettings&) = default;
 };
 
+/// \brief A prescribed harmonic motion (dynamics/forced_oscillation.hpp for the analysis):
+///        pitch about the pivot (the body's z axis), plunge along y, both together, or yaw (3-D)
+///        about the body's vertical axis at the mean angle of attack (nose right positive; the
+///        yaw amplitude is amplitude_deg).
 struct ForcedMotionSettings {
-  enum class Kind { Pitch, Plunge, PitchPlunge };
+  enum class Kind { Pitch, Plunge, PitchPlunge, Yaw };
   Kind kind = Kind::Pitch;
   double omega = 0.0;
   double k = 0.0;

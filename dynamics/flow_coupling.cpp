@@ -26,13 +26,21 @@ BodySettings resolve_body_settings(const FlowCase& c, double freestream_speed) {
       law.reference_speed = freestream_speed;
       return law;
     };
-    if (f.kind != ForcedMotionSettings::Kind::Plunge) {
+    using Kind = ForcedMotionSettings::Kind;
+    const bool yaw = f.kind == Kind::Yaw;
+    if (f.kind != Kind::Plunge) {
       b.dofs[RotationZ].mode = DofSettings::Mode::Prescribed;
-      // Nose-up alpha is a rotation about -z.
-      b.dofs[RotationZ].law = harmonic(f.mean_alpha_deg - c.freestream.alpha_deg, f.amplitude_deg,
-                                       f.phase_deg, -pi / 180.0);
+      // Nose-up alpha is a rotation about -z; a yawing body holds the mean attitude.
+      b.dofs[RotationZ].law = harmonic(f.mean_alpha_deg - c.freestream.alpha_deg,
+                                       yaw ? 0.0 : f.amplitude_deg, f.phase_deg, -pi / 180.0);
     }
-    if (f.kind != ForcedMotionSettings::Kind::Pitch) {
+    if (yaw) {
+      // ZYX Euler angles: theta turns about the pitched body's y axis (up); nose right
+      // (toward -z, the nose pointing to -x) is a rotation about -y.
+      b.dofs[RotationY].mode = DofSettings::Mode::Prescribed;
+      b.dofs[RotationY].law = harmonic(0.0, f.amplitude_deg, f.phase_deg, -pi / 180.0);
+    }
+    if (f.kind == Kind::Plunge || f.kind == Kind::PitchPlunge) {
       b.dofs[TranslationY].mode = DofSettings::Mode::Prescribed;
       b.dofs[TranslationY].law = harmonic(0.0, f.plunge_amplitude, f.plunge_phase_deg, 1.0);
     }
@@ -68,6 +76,11 @@ void record_body_state(StepRecord& r, const BodyMotion& body, double time,
 BodySettings resolve_body_settings(const FlowCase& c, double freestream_speed, int dimension) {
   BodySettings settings = resolve_body_settings(c, freestream_speed);
   if (dimension == 2) {
+    if (c.motion.forced_given && c.motion.forced.kind == ForcedMotionSettings::Kind::Yaw) {
+      throw std::runtime_error(c.source +
+                               ": motion.kind: yaw needs a 3-D mesh (a 2-D body "
+                               "moves in its plane only)");
+    }
     for (const int dof : {TranslationZ, RotationX, RotationY}) {
       if (settings.dofs[dof].mode != DofSettings::Mode::Locked) {
         throw std::runtime_error(c.source +

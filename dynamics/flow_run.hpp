@@ -18,8 +18,14 @@
 namespace redyn::dynamics {
 
 /// \brief Named coefficients in a fixed order: 2-D CL, CD, CM, CX, CY; 3-D CX, CY, CZ, Cl, Cm,
-///        Cn, CL, CD, CS (body axes = mesh axes; wind axes from alpha and beta; moments about
-///        loads.moment_point; CM/Cm positive nose-up = -M_z / (q S L)).
+///        Cn, CL, CD, CS.
+///
+/// CX, CY, CZ: force along the axes of the flow's frame (the mesh axes as read: x downstream, y
+/// up; a moving grid turns, these axes do not). CL, CD, CS: wind axes from alpha and beta (CS
+/// positive to the right, along l x d). Moments about loads.moment_point, about the
+/// flight-mechanics axes of the flow's frame (forward -x, right -z, down -y), so that each is
+/// the negative of the mesh-axis moment: Cl = -M_x, Cm = -M_z (CM in 2-D), Cn = -M_y, over
+/// q S L: rolling right wing down, pitching nose up, yawing nose right are positive.
 using Coefficients = std::vector<std::pair<std::string, double>>;
 
 /// \brief One row of the history.

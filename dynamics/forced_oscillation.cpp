@@ -1,16 +1,22 @@
 #include "dynamics/forced_oscillation.hpp"
 
+#include "dynamics/rigid_body.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 
 namespace redyn::dynamics {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+/// Source of the body-axis yaw coefficients.
+constexpr const char* kBodyAxes = "CX, CY, CZ, Cl, Cm, Cn, phi_deg, theta_deg, psi_deg";
 
 /// Phasor X = a1 - i b1 of the first harmonic (x = Re(X e^{i theta})).
 std::complex<double> phasor(const HarmonicResult& r) {
@@ -35,6 +41,45 @@ std::vector<double> attitude(const HistoryTable& history, const ForcedMotion& mo
     }
   }
   return alpha;
+}
+
+/// Yaw: the body-axis Cn, Cl and CY (flight-mechanics signs) of every sample, from the
+/// flow-frame force and moment coefficients and the body's attitude R (body to flow frame):
+/// F_b = R^T F, M_b = R^T M, with the mesh-axis moment M = -(Cl, Cn, Cm) (dynamics/flow_run.hpp).
+struct BodyAxisSignals {
+  std::vector<double> cn, cl, cy;
+};
+
+BodyAxisSignals body_axis_signals(const HistoryTable& history) {
+  static constexpr std::array<const char*, 9> kNeeded{"CX", "CY",      "CZ",        "Cl",     "Cm",
+                                                      "Cn", "phi_deg", "theta_deg", "psi_deg"};
+  std::string missing;
+  for (const char* name : kNeeded) {
+    if (!history.has(name)) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", name);
+  }
+  if (!missing.empty()) {
+    throw std::runtime_error(fmt::format(
+        "{}: a yaw analysis needs the 3-D flow-frame coefficients CX, CY, CZ, Cl, Cm, Cn and the "
+        "attitude phi_deg, theta_deg, psi_deg (history.csv of a 3-D moving-body run); missing: {}",
+        history.source(), missing));
+  }
+  std::array<std::span<const double>, 9> c;
+  for (std::size_t k = 0; k < kNeeded.size(); ++k) c[k] = history.column(kNeeded[k]);
+  BodyAxisSignals out;
+  const std::size_t n = history.rows();
+  out.cn.resize(n);
+  out.cl.resize(n);
+  out.cy.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Matrix3d r =
+        rotation_from_euler(Eigen::Vector3d(c[6][i], c[7][i], c[8][i]) * kDegree);
+    const Eigen::Vector3d force = r.transpose() * Eigen::Vector3d(c[0][i], c[1][i], c[2][i]);
+    const Eigen::Vector3d moment = r.transpose() * -Eigen::Vector3d(c[3][i], c[5][i], c[4][i]);
+    out.cn[i] = -moment.y();
+    out.cl[i] = -moment.x();
+    out.cy[i] = -force.z();
+  }
+  return out;
 }
 
 void check_motion(const ForcedMotion& m, const std::string& source) {
@@ -65,6 +110,14 @@ void add_plunge_values(Derivatives& d, const ForcedOscillationRun& run) {
   }
 }
 
+void add_yaw_values(Derivatives& d, const ForcedOscillationRun& run) {
+  for (const auto& c : run.coefficients) {
+    d.values.emplace_back(c.name + "_beta_cos_alpha", c.in_phase);
+    d.values.emplace_back(fmt::format("{}_r_minus_{}_betadot_cos_alpha", c.name, c.name),
+                          c.out_of_phase);
+  }
+}
+
 void summarise(Derivatives& d) {
   d.periods_used = d.runs.front().periods_used;
   d.periodic = true;
@@ -81,7 +134,15 @@ void summarise(Derivatives& d) {
 }  // namespace
 
 const char* motion_name(ForcedMotion::Kind kind) {
-  return kind == ForcedMotion::Kind::Pitch ? "pitch" : "plunge";
+  switch (kind) {
+    case ForcedMotion::Kind::Pitch:
+      return "pitch";
+    case ForcedMotion::Kind::Plunge:
+      return "plunge";
+    case ForcedMotion::Kind::Yaw:
+      return "yaw";
+  }
+  return "?";
 }
 
 const CoefficientResponse* ForcedOscillationRun::find(const std::string& name) const {
@@ -133,6 +194,17 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
       throw std::runtime_error(fmt::format(
           "{}: no pitch amplitude given and no alpha_deg column to measure it from", source));
     }
+  } else if (motion.kind == ForcedMotion::Kind::Yaw) {
+    if (motion.amplitude_deg > 0.0) {
+      run.reference = "prescribed";
+      run.dalpha = {0.0, -motion.amplitude_deg * kDegree};
+    } else if (history.has("theta_deg")) {
+      run.reference = "theta_deg";  // psi = -theta
+      run.dalpha = -phasor(analyse(history.column("theta_deg"), "theta_deg")) * kDegree;
+    } else {
+      throw std::runtime_error(fmt::format(
+          "{}: no yaw amplitude given and no theta_deg column to measure it from", source));
+    }
   } else {
     const double induced = motion.omega / motion.speed;  // dalpha = -hdot / V
     if (motion.plunge_amplitude > 0.0) {
@@ -153,11 +225,16 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
 
   // Coefficient signals.
   std::vector<std::pair<std::string, std::string>> wanted;  // name, column
-  const std::string moment = history.first_of({"Cm", "CM"});
-  if (!moment.empty()) wanted.emplace_back("Cm", moment);
-  const bool wind = history.has("CL") && history.has("CD");
   std::vector<double> cn, ca;
-  if (history.has("CN") && history.has("CA")) {
+  BodyAxisSignals yaw;
+  const bool yawing = motion.kind == ForcedMotion::Kind::Yaw;
+  const std::string moment = yawing ? std::string() : history.first_of({"Cm", "CM"});
+  if (!moment.empty()) wanted.emplace_back("Cm", moment);
+  const bool wind = !yawing && history.has("CL") && history.has("CD");
+  if (yawing) {
+    yaw = body_axis_signals(history);
+    for (const char* name : {"Cn", "Cl", "CY"}) wanted.emplace_back(name, kBodyAxes);
+  } else if (history.has("CN") && history.has("CA")) {
     wanted.emplace_back("CN", "CN");
     wanted.emplace_back("CA", "CA");
   } else if (wind) {
@@ -173,8 +250,8 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
     wanted.emplace_back("CN", "CL, CD, alpha");
     wanted.emplace_back("CA", "CL, CD, alpha");
   }
-  if (history.has("CL")) wanted.emplace_back("CL", "CL");
-  if (history.has("CD")) wanted.emplace_back("CD", "CD");
+  if (!yawing && history.has("CL")) wanted.emplace_back("CL", "CL");
+  if (!yawing && history.has("CD")) wanted.emplace_back("CD", "CD");
   if (wanted.empty()) {
     throw std::runtime_error(fmt::format(
         "{}: no coefficient column to analyse (looked for Cm or CM, CN and CA, CL, CD)", source));
@@ -185,6 +262,10 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
     std::span<const double> signal;
     if (column == "CL, CD, alpha") {
       signal = name == "CN" ? std::span<const double>(cn) : std::span<const double>(ca);
+    } else if (column == kBodyAxes) {
+      signal = name == "Cn"   ? std::span<const double>(yaw.cn)
+               : name == "Cl" ? std::span<const double>(yaw.cl)
+                              : std::span<const double>(yaw.cy);
     } else {
       signal = history.column(column);
     }
@@ -193,7 +274,8 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
     c.source = column;
     c.harmonics = analyse(signal, name);
     c.transfer = phasor(c.harmonics) / run.dalpha;
-    c.in_phase = c.transfer.real();
+    // Yaw: R = -C_beta cos(alpha0) + i k (C_r - C_betadot cos(alpha0)).
+    c.in_phase = yawing ? -c.transfer.real() : c.transfer.real();
     c.out_of_phase = c.transfer.imag() / run.k;
     run.periods_used = c.harmonics.periods_used;
     run.coefficients.push_back(std::move(c));
@@ -226,6 +308,8 @@ Derivatives extract_derivatives(const HistoryTable& history, const ForcedMotion&
   d.omega = motion.omega;
   if (motion.kind == ForcedMotion::Kind::Pitch) {
     add_pitch_values(d, d.runs[0]);
+  } else if (motion.kind == ForcedMotion::Kind::Yaw) {
+    add_yaw_values(d, d.runs[0]);
   } else {
     add_plunge_values(d, d.runs[0]);
   }
@@ -283,6 +367,18 @@ std::string normalisation_text(const std::string& motion) {
       "b1/(k H omega/V).";
   if (motion == "pitch") return text + pitch;
   if (motion == "plunge") return text + plunge;
+  if (motion == "yaw") {
+    return "Derivatives per radian; rates non-dimensional: r_hat = r L_ref/(2 V), betadot_hat = "
+           "(dbeta/dt) L_ref/(2 V); k = omega L_ref/(2 V). Yaw about the body's vertical axis at "
+           "the mean angle of attack alpha0: psi = A sin(theta), theta = omega t + phi, nose "
+           "right positive; beta = -psi cos(alpha0), r = dpsi/dt. Signals analysed in the motion "
+           "phase: C = C0 + sum_n a_n cos(n theta) + b_n sin(n theta); phasor X = a1 - i b1; "
+           "transfer R = X_C / X_psi = -C_beta cos(alpha0) + i k (C_r - C_betadot cos(alpha0)); "
+           "C_beta cos(alpha0) = -b1/A, C_r - C_betadot cos(alpha0) = a1/(A k). Cn, Cl, CY in the "
+           "body's flight-mechanics axes (forward, right, down = the body's -x, -z, -y): yawing "
+           "nose right, rolling right wing down and side force to the right positive; Cn_beta > 0 "
+           "is weathercock stable, a negative Cn_r - Cn_betadot cos(alpha0) is damped.";
+  }
   return text + pitch + plunge +
          " Pair at the same k: C_q = (C_q + C_alphadot)_pitch - C_alphadot_plunge.";
 }

@@ -13,10 +13,11 @@ namespace redyn::dynamics {
 ForcedMotion forced_motion_of(const FlowCase& c) {
   const ForcedMotionSettings& f = c.motion.forced;
   if (!c.motion.forced_given || f.kind == ForcedMotionSettings::Kind::PitchPlunge) {
-    throw std::logic_error("forced_motion_of: the case has no forced pitch or plunge");
+    throw std::logic_error("forced_motion_of: the case has no forced pitch, plunge or yaw");
   }
   ForcedMotion m;
   m.kind = f.kind == ForcedMotionSettings::Kind::Pitch ? ForcedMotion::Kind::Pitch
+           : f.kind == ForcedMotionSettings::Kind::Yaw ? ForcedMotion::Kind::Yaw
                                                        : ForcedMotion::Kind::Plunge;
   m.speed = freestream_speed(c);
   m.reference_length = c.loads.reference_length;
@@ -24,7 +25,7 @@ ForcedMotion forced_motion_of(const FlowCase& c) {
   m.mean_alpha_deg = f.mean_alpha_deg;
   m.amplitude_deg = f.amplitude_deg;
   m.plunge_amplitude = f.plunge_amplitude;
-  m.phase_deg = m.kind == ForcedMotion::Kind::Pitch ? f.phase_deg : f.plunge_phase_deg;
+  m.phase_deg = m.kind == ForcedMotion::Kind::Plunge ? f.plunge_phase_deg : f.phase_deg;
   return m;
 }
 
@@ -37,13 +38,20 @@ PeriodicityMonitor::PeriodicityMonitor(const FlowCase& c)
 std::optional<std::string> PeriodicityMonitor::observe(const StepRecord& record) {
   if (m_names.empty()) {
     m_names.push_back("time");
-    if (record.has_body) m_names.push_back("alpha_deg");
+    if (record.has_body) {
+      for (const char* name : {"alpha_deg", "phi_deg", "theta_deg", "psi_deg"}) {
+        m_names.push_back(name);
+      }
+    }
     for (const auto& [name, value] : record.coefficients) m_names.push_back(name);
     m_columns.resize(m_names.size());
   }
   std::size_t k = 0;
   m_columns[k++].push_back(record.time);
-  if (record.has_body) m_columns[k++].push_back(record.alpha_deg);
+  if (record.has_body) {
+    m_columns[k++].push_back(record.alpha_deg);
+    for (const double angle : record.euler_deg) m_columns[k++].push_back(angle);
+  }
   for (const auto& [name, value] : record.coefficients) m_columns[k++].push_back(value);
 
   // A period end: the first step at or past it (steps that divide the period land on it up to

@@ -39,7 +39,7 @@ class PeriodicityMonitor {
   double m_period = 0.0;
   int m_next_period = 0;  ///< the next period end to check
   std::vector<std::string> m_names;
-  std::vector<std::vector<double>> m_columns;  ///< time, alpha_deg (body), coefficients
+  std::vector<std::vector<double>> m_columns;  ///< time, attitude (body), coefficients
   std::optional<PeriodicityCheck> m_last;
 };
 

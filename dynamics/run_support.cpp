@@ -26,18 +26,19 @@ Coefficients coefficients_of(const kernels::Wrench& w, int dimension, const Flow
             {"CX", cx},
             {"CY", cy}};
   }
-  // Wind axes: drag along the free stream d, lift along l in the x-y plane, side s = d x l.
+  // Wind axes: drag along the free stream d, lift along l in the x-y plane, side force to the
+  // right, s = l x d (the flight-mechanics y axis, -z at alpha = beta = 0).
   const double d[3] = {std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b)};
   const double l[3] = {-std::sin(a), std::cos(a), 0.0};
-  const double s[3] = {-std::cos(a) * std::sin(b), -std::sin(a) * std::sin(b), std::cos(b)};
+  const double s[3] = {std::cos(a) * std::sin(b), std::sin(a) * std::sin(b), -std::cos(b)};
   const double f[3] = {cx, cy, cz};
   const auto along = [&](const double(&e)[3]) { return f[0] * e[0] + f[1] * e[1] + f[2] * e[2]; };
   return {{"CX", cx},
           {"CY", cy},
           {"CZ", cz},
-          {"Cl", w.moment[0] / qsl},
+          {"Cl", -w.moment[0] / qsl},
           {"Cm", -w.moment[2] / qsl},
-          {"Cn", w.moment[1] / qsl},
+          {"Cn", -w.moment[1] / qsl},
           {"CL", along(l)},
           {"CD", along(d)},
           {"CS", along(s)}};

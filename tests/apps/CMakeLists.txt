@@ -8,8 +8,8 @@ foreach(case json_report threads_identical generate_cgnscheck bad_inputs)
 endforeach()
 redyn_add_test(NAME test_case_config SOURCES test_case_config.cpp LABELS unit LINK redyn_case_config)
 # `redyn derivatives` and `redyn plot` on synthetic histories; `redyn run` stopping a forced
-# oscillation once periodic.
-foreach(case pitch pitch_plunge free bad_inputs plot run_periodicity)
+# oscillation once periodic; forced yaw against forced pitch of a 3-D capsule (about 25 s).
+foreach(case pitch pitch_plunge free bad_inputs plot run_periodicity yaw_symmetry)
   add_test(NAME "redyn_derivatives.${case}"
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_redyn_derivatives.py
             $<TARGET_FILE:redyn> ${case})

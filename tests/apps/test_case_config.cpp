@@ -954,7 +954,7 @@ TEST_CASE("motion.periodicity parses, round-trips and rejects what cannot be che
   CHECK_THAT(error_of(base + "motion: {kind: pitch, k: 0.1, periodicity: {tolerance: -1}}\n"),
              Catch::Contains("motion.periodicity.tolerance"));
   CHECK_THAT(error_of(base + "motion: {kind: pitch_plunge, k: 0.1, periodicity: {}}\n"),
-             Catch::Contains("motion.periodicity") && Catch::Contains("pitch or plunge"));
+             Catch::Contains("motion.periodicity") && Catch::Contains("pitch, plunge or yaw"));
   // 1 + 3 periods need t >= 251; 6 + 2 need 503 > 400.
   CHECK_THAT(
       error_of(base + "motion: {kind: pitch, k: 0.1, periodicity: {startup_periods: 6, "
@@ -963,6 +963,32 @@ TEST_CASE("motion.periodicity parses, round-trips and rejects what cannot be che
   CHECK_THAT(error_of("mesh: box\nboundaries: {wall: {type: slip_wall}}\nfreestream: {mach: 0.5}\n"
                       "motion: {kind: pitch, k: 0.1, periodicity: {}}\n"),
              Catch::Contains("needs time.mode unsteady"));
+}
+
+TEST_CASE("motion.kind yaw parses, round-trips, and rejects what the yaw analysis excludes") {
+  const std::string base =
+      "mesh: box\nboundaries: {wall: {type: slip_wall}}\n"
+      "time: {mode: unsteady, unsteady_scheme: dual_time, time_step: 1, end_time: 400}\n";
+  const FlowCase c =
+      parse_case_text(base +
+                          "freestream: {mach: 0.5}\nmotion: {kind: yaw, k: 0.1, amplitude_deg: 2, "
+                          "mean_alpha_deg: 20, phase_deg: 10, periodicity: {}}\n",
+                      "cases/y.yaml");
+  CHECK(c.motion.forced.kind == redyn::dynamics::ForcedMotionSettings::Kind::Yaw);
+  CHECK(c.motion.forced.amplitude_deg == 2.0);
+  CHECK(c.motion.forced.mean_alpha_deg == 20.0);
+  CHECK(c.motion.forced.periodicity.enabled);
+  check_round_trip(c);
+  CHECK_THAT(error_of(base + "freestream: {mach: 0.5, beta_deg: 3}\n"
+                             "motion: {kind: yaw, k: 0.1, amplitude_deg: 2}\n"),
+             Catch::Contains("motion.kind") && Catch::Contains("freestream.beta_deg must be 0"));
+  CHECK_THAT(error_of(base + "freestream: {mach: 0.5}\nmotion: {kind: yaw, k: 0.1}\n"),
+             Catch::Contains("motion.amplitude_deg") && Catch::Contains("yaw amplitude"));
+  CHECK_THAT(error_of(base + "freestream: {mach: 0.5}\nbody: {dofs: {yaw: free}}\n"
+                             "motion: {kind: yaw, k: 0.1, amplitude_deg: 2}\n"),
+             Catch::Contains("motion.kind") && Catch::Contains("sets free"));
+  CHECK_THAT(error_of(base + "freestream: {mach: 0.5}\nmotion: {kind: yow, k: 0.1}\n"),
+             Catch::Contains("motion.kind") && Catch::Contains("yaw"));
 }
 
 TEST_CASE("every case file in cases/ parses and round-trips (sweep files excepted)") {

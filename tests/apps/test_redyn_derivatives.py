@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Command-line tests of `redyn derivatives` and `redyn plot`: documented keys and values of
 derivatives.json on synthetic histories built from known derivatives (pitch, plunge, pitch +
-plunge, free oscillation), motion parameters from a case.resolved.yaml beside the history, one
+plunge, free oscillation), forced yaw against forced pitch of a body of revolution, motion
+parameters from a case.resolved.yaml beside the history, one
 clear error with exit 1 for each kind of bad input, and valid PNG figures.
 
 Usage: test_redyn_derivatives.py REDYN CASE
@@ -343,8 +344,79 @@ def check_run_periodicity(tmp):
         fail(f"capped run: {summary['stop_reason']!r}, {summary.get('periodicity')}")
 
 
+def capsule3d_case(path, kind):
+    """The 3-D capsule of cases/capsule3d_yaw_m08.yaml (8 segments: the mesh maps onto itself
+    under a quarter turn about its axis) in a 2 deg forced `kind` oscillation at alpha0 = 0,
+    M 0.8, k 0.05, three fixed periods of 24 steps (no periodicity stop, so both runs analyse
+    the same window)."""
+    omega = 2 * 0.05 * 0.8 / 2.2
+    period = 2 * math.pi / omega
+    with open(path, "w") as f:
+        f.write(f"""name: capsule3d_{kind}
+mesh: "capsule3d(surface_cells=32,normal_cells=10,quad_layers=3,segments=8)"
+freestream: {{mach: 0.8, alpha_deg: 0}}
+boundaries: {{wall: {{type: slip_wall}}, farfield: {{type: farfield}}}}
+numerics: {{flux: roe, order: 1}}
+time: {{mode: unsteady, unsteady_scheme: dual_time, time_step: {period / 24!r}, inner_iterations: 20,
+        inner_tolerance: 2, inner_cfl: 20, inner_jacobian: updated, implicit_sweeps: 6,
+        end_time: {3 * period!r}, max_steps: 100000}}
+body: {{reference_point: [0.7, 0, 0], release: {{cfl: 5, residual_drop_orders: 3, max_steps: 300}}}}
+loads: {{patches: [wall], reference_area: {math.pi * 2.2 ** 2 / 4!r}, reference_length: 2.2, moment_point: [0.7, 0, 0]}}
+motion: {{kind: {kind}, k: 0.05, amplitude_deg: 2, mean_alpha_deg: 0}}
+output: {{history_interval: 1, solution_interval: 0, surface: false, progress: never}}
+""")
+
+
+def check_yaw_symmetry(tmp):
+    """A body of revolution at zero incidence: a quarter turn about its axis takes the pitch plane
+    to the yaw plane (nose up to nose left, normal force up to side force left), so the forced
+    yaw must give Cn_beta = -Cm_alpha, Cn_r - Cn_betadot = Cm_q + Cm_alphadot, CY_beta =
+    -CN_alpha and CY_r - CY_betadot = CN_q + CN_alphadot of the forced pitch, to the iteration's
+    round-off. This ties the sign conventions of the yaw analysis (nose right, side force right,
+    beta = -psi cos(alpha0)) to the solver's loads and grid motion."""
+    processes = []
+    for kind in ("pitch", "yaw"):
+        case_file = os.path.join(tmp, f"{kind}.yaml")
+        capsule3d_case(case_file, kind)
+        cmd = [redyn, "--threads=1", "run", case_file, "-o", os.path.join(tmp, kind)]
+        processes.append((kind, subprocess.Popen(cmd, stdout=subprocess.PIPE,
+                                                 stderr=subprocess.STDOUT, text=True)))
+    for kind, p in processes:
+        out, _ = p.communicate(timeout=600)
+        if p.returncode != 0:
+            fail(f"redyn run {kind}: exit {p.returncode}: {out[-800:]}")
+    pitch = json.load(open(os.path.join(tmp, "pitch", "derivatives.json")))
+    yaw = json.load(open(os.path.join(tmp, "yaw", "derivatives.json")))
+    if yaw["motion"] != "yaw" or yaw["periods_used"] != pitch["periods_used"]:
+        fail(f"yaw run: motion {yaw['motion']}, {yaw['periods_used']} periods "
+             f"(pitch {pitch['periods_used']})")
+    pairs = [("Cn_beta_cos_alpha", "Cm_alpha", -1.0),
+             ("Cn_r_minus_Cn_betadot_cos_alpha", "Cm_q_plus_Cm_alphadot", 1.0),
+             ("CY_beta_cos_alpha", "CN_alpha", -1.0),
+             ("CY_r_minus_CY_betadot_cos_alpha", "CN_q_plus_CN_alphadot", 1.0)]
+    for y, p, sign in pairs:
+        diff = abs(yaw[y] - sign * pitch[p])
+        print(f"      {y} {yaw[y]:.8g} vs {'-' if sign < 0 else ''}{p} {sign * pitch[p]:.8g}: "
+              f"difference {diff:.2g}")
+        if not diff <= 1e-6 * max(1.0, abs(pitch[p])):
+            fail(f"{y} = {yaw[y]!r} is not {sign:+.0f} x {p} = {pitch[p]!r} (<= 1e-6)")
+    if not (yaw["Cn_beta_cos_alpha"] > 0.0 and pitch["Cm_alpha"] < 0.0):
+        fail("a statically stable capsule must have Cm_alpha < 0 and Cn_beta > 0")
+    # A 2-D mesh cannot yaw.
+    flat = os.path.join(tmp, "flat.yaml")
+    with open(flat, "w") as f:
+        f.write("mesh: \"rectangle(nx=4,ny=4)\"\nboundaries: {xmin: {type: farfield}, "
+                "xmax: {type: farfield}, ymin: {type: farfield}, ymax: {type: farfield}}\n"
+                "time: {mode: unsteady, unsteady_scheme: dual_time, time_step: 1, end_time: 10}\n"
+                "motion: {kind: yaw, omega: 1, amplitude_deg: 2}\n")
+    r = run("run", flat, "-o", os.path.join(tmp, "flat"))
+    if r.returncode == 0 or "yaw needs a 3-D mesh" not in r.stderr:
+        fail(f"2-D yaw: exit {r.returncode}, {r.stderr[-400:]!r}")
+
+
 with tempfile.TemporaryDirectory() as tmp:
     {"pitch": lambda: check_pitch(tmp),
+     "yaw_symmetry": lambda: check_yaw_symmetry(tmp),
      "pitch_plunge": lambda: check_pitch_plunge(tmp),
      "free": lambda: check_free(tmp),
      "bad_inputs": lambda: check_bad_inputs(tmp),

@@ -16,6 +16,8 @@ redyn_add_case_test(freestream_moving regression)
 # The Mach 20 ramp: converges 6 orders in about 3600 steps (reflection wall pressure,
 # Venkatakrishnan-Wang limiter; docs/design.md), about 70 s on one thread.
 redyn_add_case_test(ramp_m20 regression)
+# Forced yaw of a 3-D capsule, twice (body pitched / free stream turned), about 25 s.
+redyn_add_case_test(capsule3d_yaw_m08 regression)
 # Long runs with the issue's acceptance checks that have exact references (stagnation pressure,
 # Billig's stand-off).
 # Moving bodies: the released pitch of the seed paper's Fig. 4 (explicit and dual time) and

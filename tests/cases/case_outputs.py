@@ -17,6 +17,23 @@ def run_case(redyn, case_file, out_dir, threads=None, extra=()):
     return r
 
 
+def run_cases_concurrently(redyn, runs):
+    """Runs several (case_file, out_dir) pairs at once, one thread each (the cores of a 2-core CI
+    machine); raises AssertionError naming the first that failed."""
+    processes = []
+    for case_file, out_dir in runs:
+        cmd = [redyn, "--threads=1", "run", case_file, "-o", out_dir]
+        processes.append((cmd, subprocess.Popen(cmd, stdout=subprocess.PIPE,
+                                                stderr=subprocess.STDOUT, text=True)))
+    failures = []
+    for cmd, p in processes:
+        out, _ = p.communicate(timeout=3000)
+        if p.returncode != 0:
+            failures.append(f"{' '.join(cmd)} exited {p.returncode}:\n{out}")
+    if failures:
+        raise AssertionError("\n".join(failures))
+
+
 def summary(out_dir):
     with open(os.path.join(out_dir, "summary.json")) as f:
         return json.load(f)

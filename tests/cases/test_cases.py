@@ -416,6 +416,53 @@ def capsule2d_pitch_m08(tmp):
     check(ok, "solution.cgns (two zones) passes cgnscheck" + ("" if ok else ":\n" + text[-800:]))
 
 
+def capsule3d_yaw_m08(tmp):
+    """Forced yaw at alpha0 = 20 deg reached two ways: the body pitched by the grid in a free
+    stream along x (the case), and the body unpitched in a free stream at 20 deg. The flow about
+    the body is the same, so the body-axis derivatives must agree to the iteration's round-off
+    (a wrong flow-to-body conversion would mix roll into yaw by sin(alpha0) in the first); a
+    body of revolution has no rolling moment about its axis."""
+    pitched, turned = os.path.join(tmp, "pitched"), os.path.join(tmp, "turned")
+    twin = variant("capsule3d_yaw_m08.yaml", tmp, freestream="{mach: 0.8, alpha_deg: 20}")
+    co.run_cases_concurrently(redyn, [(os.path.join(cases_dir, "capsule3d_yaw_m08.yaml"), pitched),
+                                      (twin, turned)])
+    results = []
+    for out in (pitched, turned):
+        with open(os.path.join(out, "derivatives.json")) as f:
+            results.append(json.load(f))
+    d, e = results
+    check(d["motion"] == "yaw" and abs(d["k"] - 0.05) < 1e-9, f"yaw at k = {d['k']:.6g} (0.05)")
+    periodicity = co.summary(pitched)["periodicity"]
+    check(periodicity["periodic"] and d["periodic"] and d["periods_used"] == 2,
+          f"periodic after {periodicity['periods']} periods (change {periodicity['change']:.3g} "
+          f"< {periodicity['tolerance']:.3g}), {d['periods_used']} analysed (2)")
+    check(co.summary(turned)["periodicity"]["periods"] == periodicity["periods"],
+          "both runs stop after the same period")
+    names = [f"{c}_{kind}" for c in ("Cn", "Cl", "CY")
+             for kind in ("beta_cos_alpha", f"r_minus_{c}_betadot_cos_alpha")]
+    for n in names:
+        check(n in d, f"derivatives.json has '{n}'")
+    check("harmonics" in d["runs"][0] and "Cn" in d["runs"][0]["harmonics"],
+          "derivatives.json has the harmonics of Cn")
+    for n in names:
+        diff = abs(d[n] - e[n])
+        check(diff <= 1e-6 * max(1.0, abs(d[n])),
+              f"{n}: {d[n]:.8g} (body pitched) vs {e[n]:.8g} (free stream turned), "
+              f"difference {diff:.2g} (<= 1e-6)")
+    for n in names[2:4]:
+        check(abs(d[n]) <= 1e-9, f"{n} = {d[n]:.2g}: no rolling moment on a body of revolution")
+    # A weathercock-stable, yaw-damped capsule (cg 0.33 D aft of the nose).
+    check(d["Cn_beta_cos_alpha"] > 0 and d["Cn_r_minus_Cn_betadot_cos_alpha"] < 0,
+          f"Cn_beta cos(alpha0) {d['Cn_beta_cos_alpha']:.4f} > 0, "
+          f"Cn_r - Cn_betadot cos(alpha0) {d['Cn_r_minus_Cn_betadot_cos_alpha']:.4f} < 0")
+    # The prescribed attitude: pitched 20 deg nose up (psi = -20), yawing 2 deg (theta = -psi_yaw).
+    h = [r for r in co.history(pitched) if r["held"] == "0"]
+    omega = 2 * 0.05 * 0.8 / 2.2
+    worst = max(abs(float(r["theta_deg"]) + 2.0 * math.sin(omega * float(r["time"]))) for r in h)
+    check(worst < 1e-9 and all(abs(float(r["psi_deg"]) + 20.0) < 1e-9 for r in h),
+          f"attitude: psi_deg = -20, theta_deg = -2 sin(omega t) (worst {worst:.2g})")
+
+
 RAMP_PRESSURE_RATIO = 293.42  # exact oblique shock, M 20, 40 deg, gamma 1.4 (REFERENCES.md)
 RAMP_SHOCK_ANGLE = 52.483
 
@@ -832,7 +879,7 @@ def sweep_example(tmp):
 
 
 tests = {"sod": sod, "freestream_3d": freestream_3d, "ramp_m20": ramp_m20,
-         "capsule2d_pitch_m08": capsule2d_pitch_m08,
+         "capsule2d_pitch_m08": capsule2d_pitch_m08, "capsule3d_yaw_m08": capsule3d_yaw_m08,
          "freestream_moving": freestream_moving, "naca0012_release": naca0012_release,
          "naca0012_pitch": naca0012_pitch, "naca0012_forced_hinge": naca0012_forced_hinge,
          "naca0012_m05": naca("naca0012_m05.yaml", 0.5),

@@ -1,7 +1,10 @@
 // Derivative extraction from forced oscillations: coefficients built from known derivatives with
-// the linear model of dynamics/forced_oscillation.hpp, for pitch, plunge and the pitch + plunge
-// pair, recovered to round-off; CN/CA from CL/CD; measured motion; errors.
+// the linear model of dynamics/forced_oscillation.hpp, for pitch, plunge, the pitch + plunge
+// pair and yaw at a pitched attitude, recovered to round-off; CN/CA from CL/CD; body axes from
+// the flow-frame columns; measured motion; errors.
 #include "dynamics/forced_oscillation.hpp"
+
+#include "dynamics/rigid_body.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -98,6 +101,58 @@ ForcedMotion plunge_motion() {
   m.plunge_amplitude = 0.05;
   m.phase_deg = -10.0;
   return m;
+}
+
+/// Known lateral derivatives of one body-axis coefficient (flight-mechanics signs).
+struct LateralModel {
+  double c0, beta, r, betadot;
+};
+
+const LateralModel kCn{0.003, 0.21, -0.8, 0.3};
+const LateralModel kCl{-0.001, -0.07, 0.15, -0.05};
+const LateralModel kCYside{0.002, -1.3, 0.6, -0.2};
+
+ForcedMotion yaw_motion() {
+  ForcedMotion m = pitch_motion();
+  m.kind = ForcedMotion::Kind::Yaw;
+  m.mean_alpha_deg = 25.0;
+  m.amplitude_deg = 3.0;
+  m.phase_deg = 15.0;
+  return m;
+}
+
+/// A yaw history at the mean attitude alpha0 (the body pitched nose up by alpha0, the free stream
+/// along x): body-axis coefficients from the linear lateral models plus a large axial and normal
+/// force and a pitching moment (which the body-axis conversion must not mix into the lateral
+/// ones), written as the flow-frame columns of history.csv with the attitude columns.
+HistoryTable yaw_history_of(const ForcedMotion& m, int periods = 3, int per_period = 120) {
+  const double period = 2 * std::numbers::pi / m.omega;
+  const double l2v = m.reference_length / (2 * m.speed);
+  const double phi = m.phase_deg * kDeg, a0 = m.mean_alpha_deg * kDeg;
+  HistoryTable h("yaw.csv", {"step", "time", "alpha_deg", "phi_deg", "theta_deg", "psi_deg", "CX",
+                             "CY", "CZ", "Cl", "Cm", "Cn"});
+  for (int i = 0; i <= periods * per_period; ++i) {
+    const double t = 0.25 + i * period / per_period;
+    const double theta = m.omega * t + phi;
+    const double a = m.amplitude_deg * kDeg;
+    const double psi = a * std::sin(theta), psidot = a * m.omega * std::cos(theta);
+    const double beta = -psi * std::cos(a0), betadot = -psidot * std::cos(a0);
+    const auto c = [&](const LateralModel& x) {
+      return x.c0 + x.beta * beta + (x.r * psidot + x.betadot * betadot) * l2v;
+    };
+    // Body axes of the mesh (x aft, y up): axial, normal, and side force (to the right = -z);
+    // moments M = -(Cl, Cn, Cm) about x, y, z.
+    const Eigen::Vector3d force_body(0.9, 0.4 + 0.01 * std::sin(theta), -c(kCYside));
+    const Eigen::Vector3d moment_body(-c(kCl), -c(kCn), 0.05);
+    // Euler angles (phi, theta, psi) = (0, -psi, -alpha0): pitch nose up about -z, then yaw
+    // nose right about the pitched body's -y.
+    const Eigen::Vector3d euler(0.0, -psi, -a0);
+    const Eigen::Matrix3d r = rotation_from_euler(euler);
+    const Eigen::Vector3d f = r * force_body, mm = r * moment_body;
+    h.add_row(std::vector<double>{double(i), t, m.mean_alpha_deg, 0.0, -psi / kDeg, -a0 / kDeg,
+                                  f.x(), f.y(), f.z(), -mm.x(), -mm.z(), -mm.y()});
+  }
+  return h;
 }
 
 void check_value(const Derivatives& d, const std::string& name, double want, double tol) {
@@ -197,6 +252,59 @@ TEST_CASE("Pitch + plunge pair separates C_q from C_alphadot") {
   CHECK_THROWS_WITH(
       extract_derivatives(history_of(p, true, "Cm"), p, history_of(faster, true, "Cm"), faster),
       Catch::Contains("same reduced frequency"));
+}
+
+TEST_CASE("Yaw at a pitched attitude: body-axis Cn, Cl, CY combinations recovered to round-off") {
+  const ForcedMotion m = yaw_motion();
+  const double cos_a0 = std::cos(m.mean_alpha_deg * kDeg);
+  const HistoryTable h = yaw_history_of(m);
+  ForcedMotion measured = m;
+  measured.amplitude_deg = 0.0;  // from theta_deg
+  for (const ForcedMotion& motion : {m, measured}) {
+    const Derivatives d = extract_derivatives(h, motion);
+    INFO("yaw reference " << d.runs[0].reference);
+    CHECK(d.motion == "yaw");
+    CHECK(d.runs[0].reference == (motion.amplitude_deg > 0.0 ? "prescribed" : "theta_deg"));
+    const std::pair<const char*, LateralModel> cases[] = {
+        {"Cn", kCn}, {"Cl", kCl}, {"CY", kCYside}};
+    for (const auto& [name, model] : cases) {
+      const std::string n = name;
+      check_value(d, n + "_beta_cos_alpha", model.beta * cos_a0, 1e-10);
+      check_value(d, n + "_r_minus_" + n + "_betadot_cos_alpha", model.r - model.betadot * cos_a0,
+                  1e-10);
+      const CoefficientResponse* c = d.runs[0].find(n);
+      REQUIRE(c);
+      CHECK(c->harmonics.coefficients.offset == Approx(model.c0).epsilon(1e-10));
+    }
+    // Only the lateral set: the pitch-plane coefficients are not yaw derivatives.
+    CHECK_FALSE(d.has("Cm_alpha"));
+    CHECK(d.periodic);
+    CHECK(d.normalisation.find("C_r - C_betadot cos(alpha0)") != std::string::npos);
+  }
+  // The sine-motion formulas: C_beta cos(alpha0) = -b1/A, C_r - C_betadot cos(alpha0) = a1/(A k).
+  ForcedMotion sine = m;
+  sine.phase_deg = 0.0;
+  const Derivatives d = extract_derivatives(yaw_history_of(sine), sine);
+  const Harmonic& h1 = d.runs[0].find("Cn")->harmonics.coefficients.harmonics[0];
+  const double a = m.amplitude_deg * kDeg, k = m.reduced_frequency();
+  CHECK(d.value("Cn_beta_cos_alpha") == Approx(-h1.sine / a).epsilon(1e-14));
+  CHECK(d.value("Cn_r_minus_Cn_betadot_cos_alpha") == Approx(h1.cosine / (a * k)).epsilon(1e-14));
+}
+
+TEST_CASE("Yaw needs the 3-D flow-frame coefficients and the attitude") {
+  const ForcedMotion m = yaw_motion();
+  HistoryTable h = yaw_history_of(m);
+  HistoryTable two_d("2d.csv", {"time", "CL", "CD", "CM", "alpha_deg"});
+  for (int i = 0; i < 400; ++i) two_d.add_row(std::vector<double>{i * 1.0, 0.0, 0.0, 0.0, 0.0});
+  CHECK_THROWS_WITH(extract_derivatives(two_d, m),
+                    Catch::Contains("2d.csv") && Catch::Contains("yaw analysis") &&
+                        Catch::Contains("missing: CX, CY, CZ, Cl, Cm, Cn, phi_deg"));
+  ForcedMotion measured = m;
+  measured.amplitude_deg = 0.0;
+  HistoryTable no_attitude("n.csv", {"time", "CX"});
+  for (int i = 0; i < 400; ++i) no_attitude.add_row(std::vector<double>{i * 1.0, 0.0});
+  CHECK_THROWS_WITH(extract_derivatives(no_attitude, measured),
+                    Catch::Contains("no yaw amplitude") && Catch::Contains("theta_deg"));
 }
 
 TEST_CASE("Forced-oscillation errors name the history and what is missing") {
