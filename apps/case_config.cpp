@@ -807,12 +807,11 @@ void CaseReader::read_grids(const Entry& entry, FlowCase& flow_case) const {
     }
     grid.mesh = mesh(*mesh_entry);
     read(s, "motion", grid.moves_with_body, kGridMotions);
-    const Entry* boundaries = s.find("boundaries");
-    if (!boundaries) {
-      fail_key(s.mark, join_path(s.path, "boundaries"),
-               "missing required key: the conditions of the grid's own (not coupled) patches");
+    // A grid bounded only by its interfaces (a disc inside an annulus) has no own patches; the
+    // run checks that every patch of the mesh has a condition or an interface.
+    if (const Entry* boundaries = s.find("boundaries")) {
+      read_boundaries(section(*boundaries), grid.boundaries);
     }
-    read_boundaries(section(*boundaries), grid.boundaries);
     flow_case.grids.push_back(std::move(grid));
   }
 }
@@ -1471,9 +1470,10 @@ std::string resolved_case_yaml(const FlowCase& c) {
         }
         boundaries += "}";
       }
+      // A grid bounded only by its interfaces has no `boundaries` (an empty map is an error).
       out.item("{name: " + yaml_string(grid.name) + ", mesh: " + yaml_quoted(grid.mesh) +
                ", motion: " + std::string(name_of(kGridMotions, grid.moves_with_body)) +
-               ", boundaries: {" + boundaries + "}}");
+               (boundaries.empty() ? std::string() : ", boundaries: {" + boundaries + "}") + "}");
     }
     out.close();
     out.open("chimera");

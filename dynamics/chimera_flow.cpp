@@ -21,6 +21,7 @@ FlowCase grid_case(const FlowCase& c, std::size_t grid) {
   out.chimera = {};
   out.mesh = g.mesh;
   out.boundaries = g.boundaries;
+  out.boundaries_key = "grids." + g.name + ".boundaries";
   const auto couple = [&](const std::string& patch, BoundarySettings::Kind kind,
                           const std::string& where) {
     if (g.boundaries.count(patch)) {

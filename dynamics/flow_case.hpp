@@ -315,6 +315,9 @@ struct FlowCase {
   FreestreamSettings freestream;
   InitialSettings initial;
   std::map<std::string, BoundarySettings> boundaries;  ///< patch name -> condition
+  /// Where `boundaries` comes from, for messages: "boundaries", or "grids.<name>.boundaries"
+  /// for one grid of a Chimera case (dynamics/chimera_flow.hpp).
+  std::string boundaries_key = "boundaries";
   NumericsSettings numerics;
   TimeSettings time;
   LoadSettings loads;

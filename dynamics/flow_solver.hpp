@@ -524,8 +524,8 @@ class FlowSolver {
     for (std::size_t p = 0; p < patches.size(); ++p) {
       const auto it = m_case.boundaries.find(patches[p].name);
       if (it == m_case.boundaries.end()) {
-        throw std::runtime_error(m_case.source + ": boundaries: no condition for patch '" +
-                                 patches[p].name + "' of the mesh");
+        throw std::runtime_error(m_case.source + ": " + m_case.boundaries_key +
+                                 ": no condition for patch '" + patches[p].name + "' of the mesh");
       }
       kernels::PatchCondition<Dim> c;
       c.begin = m_mesh.boundary_patch_offsets(p);

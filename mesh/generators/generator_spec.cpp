@@ -1,6 +1,7 @@
 #include "mesh/generators/generator_spec.hpp"
 
 #include "mesh/generators/bodies.hpp"
+#include "mesh/generators/polar.hpp"
 #include "mesh/generators/structured.hpp"
 #include "mesh/generators/sweep.hpp"
 #include "mesh/mesh_error.hpp"
@@ -151,6 +152,22 @@ const std::vector<GeneratorInfo>& generator_table() {
                  {coordinate("x0", "0"), coordinate("x1", "1"), coordinate("y0", "0"),
                   coordinate("y1", "1"), integer("nx", "10", 1, max_count),
                   integer("ny", "10", 1, max_count), choice("type", "quad", "quad|tri|mixed")}});
+    t.push_back({"disc",
+                 "disc about the origin: a square core blended into the circle over `rings` "
+                 "layers, then outer_rings polar layers to outer_radius (0: none); all quads; "
+                 "its circles are annulus(...)'s, bit for bit",
+                 "farfield",
+                 {length("radius", "1"), integer("surface_cells", "64", 8, max_count),
+                  integer("rings", "8", 1, max_count), real("core", "0.5", "", 0.0, 0.9, true),
+                  real("outer_radius", "0", "m", 0.0, unbounded, false),
+                  integer("outer_rings", "0", 0, max_count)}});
+    t.push_back(
+        {"annulus",
+         "annulus inner_radius < r < outer_radius about the origin, rings polar layers of "
+         "surface_cells quads",
+         "inner, outer",
+         {length("inner_radius", "0.5"), length("outer_radius", "1"),
+          integer("surface_cells", "64", 3, max_count), integer("rings", "8", 1, max_count)}});
     t.push_back(
         {"box",
          "box [x0,x1]x[y0,y1]x[z0,z1] with nx*ny*nz cells; prism: 2 per cell, tet: Kuhn 6 "
@@ -610,6 +627,35 @@ Zone run(const GeneratorInfo& info, const Arguments& args, const std::string& so
     p.type = *cell_type_2d_from_name(args.text("type"));
     require_cells(args, "nx", static_cast<double>(p.nx) * p.ny);
     return generate_rectangle(p);
+  }
+  if (name == "disc") {
+    DiscParameters p;
+    p.radius = args.real("radius");
+    p.surface_cells = args.integer("surface_cells");
+    if (p.surface_cells % 8 != 0) args.reject("surface_cells", "a multiple of 8");
+    p.rings = args.integer("rings");
+    p.core = args.real("core");
+    p.outer_radius = args.real("outer_radius");
+    p.outer_rings = args.integer("outer_rings");
+    if (p.outer_rings > 0 && !(p.outer_radius > p.radius)) {
+      args.reject("outer_radius", "a number > radius = " + args.text("radius"));
+    }
+    require_cells(
+        args, "surface_cells",
+        static_cast<double>(p.surface_cells) * (p.surface_cells / 16 + p.rings + p.outer_rings));
+    return generate_disc(p);
+  }
+  if (name == "annulus") {
+    AnnulusParameters p;
+    p.inner_radius = args.real("inner_radius");
+    p.outer_radius = args.real("outer_radius");
+    if (!(p.outer_radius > p.inner_radius)) {
+      args.reject("outer_radius", "a number > inner_radius = " + args.text("inner_radius"));
+    }
+    p.surface_cells = args.integer("surface_cells");
+    p.rings = args.integer("rings");
+    require_cells(args, "surface_cells", static_cast<double>(p.surface_cells) * p.rings);
+    return generate_annulus(p);
   }
   if (name == "box") {
     BoxParameters p;

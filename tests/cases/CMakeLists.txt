@@ -42,10 +42,12 @@ foreach(name theodorsen_naca0012_qc theodorsen_naca0012_le)
 endforeach()
 # Chimera (docs/chimera.md). Default suite: uniform flow through a pitching inner grid (must stay
 # uniform to 1e-12 with every coupling) and the isentropic vortex crossing a common line, fixed
-# and sliding (error after the crossing within 10% of the single grid's for the conservative
-# interface and, on matching points, for eq. (1); the rest reported): a few seconds each.
+# and sliding, or a turning inner disc (error after the crossing within 10% of the single
+# grid's for the conservative interface and, on matching points, for eq. (1); the rest
+# reported): a few seconds each.
 foreach(name rotating_freestream_extrapolation rotating_freestream_conservative
-             rotating_freestream_classical vortex_chimera vortex_chimera_sliding)
+             rotating_freestream_classical vortex_chimera vortex_chimera_sliding
+             vortex_chimera_rotating)
   redyn_add_case_test(${name} regression)
 endforeach()
 # The seed paper's Fig. 9 (ramp, 6 x 6000 steps) and Fig. 6/8 (NACA 0012 M 20, 4 x 3000 first-order steps)

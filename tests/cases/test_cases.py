@@ -777,6 +777,58 @@ def vortex_chimera_cases(methods):
     return test
 
 
+def vortex_rotating_error(out):
+    """Density error of a vortex_chimera_rotating_* run at its end against the exact solution:
+    RMS over a uniform 0.04 lattice of sample points within 3 core radii of the exact centre
+    (inside the domain r < 5 about (5, 5)), each point interpolated linearly from the grid that
+    owns it (the turned disc inside r = 2, the annulus outside; one grid for the reference)."""
+    from scipy.interpolate import LinearNDInterpolator
+    t = co.summary(out)["time"]
+    zones = co.solution_zones(out)
+    cx = 2.5 + 0.5 * t
+    g = np.arange(-3.0, 3.0 + 1e-9, 0.04)
+    x, y = (a.ravel() for a in np.meshgrid(cx + g, 5.0 + g))
+    r = np.hypot(x - 5.0, y - 5.0)
+    keep = ((x - cx) ** 2 + (y - 5.0) ** 2 < 9.0) & (r < 5.0 * math.cos(math.pi / 96) - 1e-6)
+    x, y, r = x[keep], y[keep], r[keep]
+    values = {name: LinearNDInterpolator(np.c_[z["CoordinateX"], z["CoordinateY"]],
+                                         z["Density"])(x, y) for name, z in zones.items()}
+    if len(values) == 1:
+        rho = next(iter(values.values()))
+    else:
+        inner, outer = values["rotor"], values["stator"]
+        # Between the two grids' inscribed polygons (O(h^2) slivers) take whichever covers.
+        rho = np.where((r < 2.0) & ~np.isnan(inner), inner, outer)
+        rho = np.where(np.isnan(rho), inner, rho)
+    check(not np.isnan(rho).any(), f"{out}: every sample point covered by a grid")
+    return math.sqrt(np.mean((rho - vortex_density(x, y, t)) ** 2)), t
+
+
+def vortex_chimera_rotating(tmp):
+    """The isentropic vortex through a turning inner disc (vortex_chimera_rotating_*): the
+    conservative interface's density error after the crossing is within 10% of the joined
+    single grid's, eq. (1) on the sliding points is reported, and the disc really turned."""
+    runs = {m: os.path.join(tmp, m) for m in ("single", "conservative", "extrapolation")}
+    co.run_cases_concurrently(redyn, [(os.path.join(cases_dir, f"vortex_chimera_rotating_{m}.yaml"),
+                                       out) for m, out in runs.items()])
+    single, t = vortex_rotating_error(runs["single"])
+    print(f"      single (joined grid): density error {single:.4e} at t = {t:g}")
+    for method in ("conservative", "extrapolation"):
+        out = runs[method]
+        error, t = vortex_rotating_error(out)
+        h = co.history(out)
+        defect = sum(float(r["defect_mass"]) for r in h)
+        turned = max(float(r["alpha_deg"]) for r in h)
+        text = (f"{method}: density error {error:.4e} at t = {t:g}, {error / single:.3f} of the "
+                f"single grid's (summed |mass defect| {defect:.2e}, disc turned {turned:.1f} deg, "
+                f"Chimera {100 * co.summary(out)['chimera']['fraction_of_run']:.1f}% of the run)")
+        check(turned > 89.0, f"{method}: the disc turned by {turned:.2f} deg (90)")
+        if method == "conservative":
+            check(error <= 1.1 * single, text + " (<= 1.1)")
+        else:
+            print("      " + text)
+
+
 def rotating_freestream(method):
     """Uniform flow through a pitching inner grid (rotating_freestream_*): uniform to 1e-12
     relative after the run in every grid, and the inner grid turned."""
@@ -896,6 +948,7 @@ tests = {"sod": sod, "freestream_3d": freestream_3d, "ramp_m20": ramp_m20,
          "vortex_chimera": vortex_chimera_cases([("matching_extrapolation", True),
                                                  ("conservative", True),
                                                  ("extrapolation", False), ("classical", False)]),
+         "vortex_chimera_rotating": vortex_chimera_rotating,
          "vortex_chimera_sliding": vortex_chimera_cases([("sliding_conservative", True),
                                                          ("sliding_extrapolation", False)]),
          "rotating_freestream_extrapolation": rotating_freestream("extrapolation"),

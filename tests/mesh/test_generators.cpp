@@ -3,6 +3,7 @@
 // bounded total area, conformity and patch coverage, cell quality, determinism.
 #include "mesh/generators/bodies.hpp"
 #include "mesh/generators/element_measure.hpp"
+#include "mesh/generators/polar.hpp"
 #include "mesh/generators/structured.hpp"
 #include "mesh/mesh_error.hpp"
 #include "test_generators_checks.hpp"
@@ -261,6 +262,70 @@ TEST_CASE("cylinder O-grid: annulus area within the polygonal error, full and ha
       }
     }
   }
+}
+
+TEST_CASE("disc and annulus: counts, orientation, exact polygon areas, common circles",
+          "[generators]") {
+  const double pi = std::numbers::pi;
+  const int n = 48;
+  DiscParameters d;
+  d.radius = 1.5;
+  d.surface_cells = n;
+  d.rings = 5;
+  const Zone disc = generate_disc(d);
+  CHECK(disc.node_count() == (n / 4 + 1) * (n / 4 + 1) + d.rings * n);
+  CHECK(disc.elements.size() == (n / 4) * (n / 4) + d.rings * n);
+  CHECK(conformity_problem(disc).empty());
+  CHECK(min_signed_measure(disc) > 0.0);
+  // An inscribed regular n-gon: (n/2) R^2 sin(2 pi/n).
+  const auto polygon = [&](double r) { return 0.5 * n * r * r * std::sin(2 * pi / n); };
+  CHECK(total_measure(disc) == Approx(polygon(1.5)).epsilon(1e-13));
+  CHECK(patch_measure(disc, "farfield") == Approx(2 * n * 1.5 * std::sin(pi / n)).epsilon(1e-13));
+  for (Index v : disc.find_patch("farfield")->faces.nodes) {
+    CHECK(norm(disc.coordinates[v]) == Approx(1.5).epsilon(1e-15));
+  }
+
+  AnnulusParameters a;
+  a.inner_radius = 1.5;
+  a.outer_radius = 4.0;
+  a.surface_cells = n;
+  a.rings = 7;
+  const Zone annulus = generate_annulus(a);
+  CHECK(annulus.node_count() == (a.rings + 1) * n);
+  CHECK(conformity_problem(annulus).empty());
+  CHECK(min_signed_measure(annulus) > 0.0);
+  CHECK(total_measure(annulus) == Approx(polygon(4.0) - polygon(1.5)).epsilon(1e-13));
+  CHECK(patch_measure(annulus, "inner") == Approx(patch_measure(disc, "farfield")).epsilon(1e-15));
+
+  // The disc's circle is the annulus' inner circle, and the disc continued by the annulus'
+  // rings is the union of both, node for node and bit for bit.
+  const Index core = (n / 4 + 1) * (n / 4 + 1);
+  const Index circle = core + (d.rings - 1) * n;
+  for (Index i = 0; i < n; ++i) {
+    CHECK(disc.coordinates[circle + i].x == annulus.coordinates[i].x);
+    CHECK(disc.coordinates[circle + i].y == annulus.coordinates[i].y);
+  }
+  DiscParameters whole = d;
+  whole.outer_radius = 4.0;
+  whole.outer_rings = a.rings;
+  const Zone joined = generate_disc(whole);
+  CHECK(joined.node_count() == disc.node_count() + annulus.node_count() - n);
+  for (Index v = 0; v < annulus.node_count(); ++v) {
+    CHECK(joined.coordinates[circle + v].x == annulus.coordinates[v].x);
+    CHECK(joined.coordinates[circle + v].y == annulus.coordinates[v].y);
+  }
+  CHECK(total_measure(joined) == Approx(polygon(4.0)).epsilon(1e-13));
+  CHECK(conformity_problem(joined).empty());
+
+  DiscParameters bad = d;
+  bad.surface_cells = 20;
+  CHECK_THROWS_WITH(generate_disc(bad), Catch::Contains("multiple of 8"));
+  bad = d;
+  bad.outer_rings = 2;
+  CHECK_THROWS_WITH(generate_disc(bad), Catch::Contains("outer_radius"));
+  AnnulusParameters inverted = a;
+  inverted.outer_radius = 1.0;
+  CHECK_THROWS_WITH(generate_annulus(inverted), Catch::Contains("outer_radius"));
 }
 
 TEST_CASE("cylinder forebody: the half O-grid turned to x <= 0, outflow plane x = 0",

@@ -56,9 +56,9 @@ inline bool is_same_cycle(const FaceNodes& a, const FaceNodes& b) {
 }
 
 inline const std::set<std::string>& allowed_patch_names() {
-  static const std::set<std::string> names{"wall",     "farfield", "inflow", "outflow",
-                                           "symmetry", "axis",     "xmin",   "xmax",
-                                           "ymin",     "ymax",     "zmin",   "zmax"};
+  static const std::set<std::string> names{"wall", "farfield", "inflow", "outflow", "symmetry",
+                                           "axis", "xmin",     "xmax",   "ymin",    "ymax",
+                                           "zmin", "zmax",     "inner",  "outer"};
   return names;
 }
 

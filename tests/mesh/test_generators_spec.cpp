@@ -192,6 +192,8 @@ TEST_CASE("describe_generators: one line per generator with its parameters", "[g
        {"angle=40 deg", "type=quad {quad|tri|mixed}", "Patches: inflow, outflow, wall",
         "x_begin=0 m", "x_end=length"}},
       {"rectangle", {"nx=10", "Patches: xmin, xmax, ymin, ymax"}},
+      {"disc", {"radius=1 m", "surface_cells=64", "outer_rings=0", "Patches: farfield"}},
+      {"annulus", {"inner_radius=0.5 m", "rings=8", "Patches: inner, outer"}},
       {"box", {"type=hex {hex|prism|tet|pyramid|mixed}"}},
       {"extrude", {"of=<2-D spec>", "nz=4", "z_patches=zmin_zmax {zmin_zmax|symmetry}"}},
       {"translate", {"of=<spec>", "dx=0", "dy=0", "dz=0"}},
