@@ -25,9 +25,7 @@ Vec3 circle_point(double r, int i, int count) {
 }
 
 /// Radius of polar layer k of `layers` between r0 and r1.
-double layer_radius(double r0, double r1, int k, int layers) {
-  return r0 + (r1 - r0) * k / layers;
-}
+double layer_radius(double r0, double r1, int k, int layers) { return r0 + (r1 - r0) * k / layers; }
 
 /// Appends `layers` polar layers of `count` points beyond the ring whose nodes are `previous`
 /// (counter-clockwise, `count` of them) and the quadrilaterals between them.
@@ -80,8 +78,8 @@ Zone generate_disc(const DiscParameters& p) {
   }
   for (int j = 0; j < side; ++j) {
     for (int i = 0; i < side; ++i) {
-      zone.elements.add(ElementType::Quadrilateral,
-                        {lattice(i, j), lattice(i + 1, j), lattice(i + 1, j + 1), lattice(i, j + 1)});
+      zone.elements.add(ElementType::Quadrilateral, {lattice(i, j), lattice(i + 1, j),
+                                                     lattice(i + 1, j + 1), lattice(i, j + 1)});
     }
   }
   // The core's perimeter counter-clockwise from (a, 0): up the right side, along the top, down

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Command-line tests of `redyn mesh ...`: JSON report keys and values, CGNS output accepted by
 cgnscheck, identical reports on 1 and 2 threads, and one clear error with a non-zero exit for
-each kind of bad input.
+each kind of bad input; a diverging `redyn run` stops with the node, its coordinates and the
+step, after writing the last good solution.
 
 Usage: test_redyn_cli.py REDYN CGNSCHECK SHARED_MESHES CASE
 """
@@ -111,8 +112,55 @@ def check_bad_inputs(tmp):
                 fail(f"{args}: '{n}' not in {lines[0]!r}")
 
 
+def check_divergence(tmp):
+    """Sod's shock tube at CFL 10 without a limiter blows up within a few explicit steps: the run
+    must end with exit 1 and one error line naming the step, the node and its coordinates, with
+    summary.json saying "diverged" and a solution.cgns (the last good state) that cgnscheck
+    accepts and that holds only finite, positive densities and pressures."""
+    import h5py
+    import numpy as np
+    case = os.path.join(tmp, "diverging.yaml")
+    with open(case, "w") as f:
+        f.write("""name: diverging
+mesh: "rectangle(x0=0,x1=1,y0=0,y1=0.0025,nx=400,ny=1,type=quad)"
+freestream: {mach: 0, density: 1, pressure: 1}
+initial: {type: riemann, axis: x, position: 0.5, left: {density: 1, velocity: [0, 0], pressure: 1},
+          right: {density: 0.125, velocity: [0, 0], pressure: 0.1}}
+boundaries: {xmin: {type: slip_wall}, xmax: {type: slip_wall}, ymin: {type: symmetry},
+             ymax: {type: symmetry}}
+numerics: {flux: hllc, order: 2, gradient: least_squares, limiter: none}
+time: {mode: unsteady, cfl: 10, end_time: 0.2, max_steps: 1000}
+output: {progress: never}
+""")
+    out = os.path.join(tmp, "diverging")
+    r = run("run", case, "-o", out, threads=1)
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    if r.returncode != 1 or len(lines) != 1:
+        fail(f"diverging run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+    for needle in ("redyn: error:", "diverging.yaml: step ", "non-physical state", "at node ",
+                   "(x = ", "last good solution is in"):
+        if needle not in lines[0]:
+            fail(f"'{needle}' not in {lines[0]!r}")
+    with open(os.path.join(out, "summary.json")) as f:
+        if json.load(f)["stop_reason"] != "diverged":
+            fail("summary.json stop_reason is not 'diverged'")
+    solution = os.path.join(out, "solution.cgns")
+    c = subprocess.run([cgnscheck, solution], capture_output=True, text=True, timeout=120)
+    if c.returncode != 0 or "ERROR" in c.stdout:
+        fail(f"cgnscheck on the last good solution: {c.stdout[-600:]}")
+    with h5py.File(solution, "r") as f:
+        base = next(v for k, v in f.items() if isinstance(v, h5py.Group))
+        zone = next(v for k, v in base.items() if isinstance(v, h5py.Group) and "GridCoordinates" in v)
+        fields = next(v for k, v in zone.items() if isinstance(v, h5py.Group) and "Density" in v)
+        for name in ("Density", "Pressure"):
+            values = np.array(fields[name][" data"])
+            if not (np.isfinite(values).all() and (values > 0).all()):
+                fail(f"the last good solution's {name} is not finite and positive")
+
+
 with tempfile.TemporaryDirectory() as tmp:
     {"json_report": check_json_report,
+     "divergence": lambda: check_divergence(tmp),
      "threads_identical": check_threads_identical,
      "generate_cgnscheck": lambda: check_generate_passes_cgnscheck(tmp),
      "bad_inputs": lambda: check_bad_inputs(tmp)}[case]()
