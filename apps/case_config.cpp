@@ -190,7 +190,7 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 19> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 21> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
@@ -201,6 +201,8 @@ constexpr std::array<std::string_view, 19> kTimeKeys{"mode",
                                                      "coefficient_window",
                                                      "scheme",
                                                      "implicit_sweeps",
+                                                     "krylov_iterations",
+                                                     "krylov_tolerance",
                                                      "max_relative_change",
                                                      "unsteady_scheme",
                                                      "time_step",
@@ -926,6 +928,8 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "mode", time.mode, kTimeModes);
   read(s, "scheme", time.steady_scheme, kSteadySchemes);
   read(s, "implicit_sweeps", time.implicit_sweeps, IntRange{1, 100});
+  read(s, "krylov_iterations", time.krylov_iterations, IntRange{0, 200});
+  read(s, "krylov_tolerance", time.krylov_tolerance, Range{0.0, true, 1.0, true});
   read(s, "max_relative_change", time.max_relative_change, Range{0.0, true, 1.0, false});
   read(s, "cfl", time.cfl, kPositive);
   read(s, "cfl_start", time.cfl_start, kNonNegative);
@@ -1511,6 +1515,8 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.line("mode", name_of(kTimeModes, c.time.mode));
   out.line("scheme", name_of(kSteadySchemes, c.time.steady_scheme));
   out.integer("implicit_sweeps", c.time.implicit_sweeps);
+  out.integer("krylov_iterations", c.time.krylov_iterations);
+  out.number("krylov_tolerance", c.time.krylov_tolerance);
   out.number("max_relative_change", c.time.max_relative_change);
   out.number("cfl", c.time.cfl);
   out.number("cfl_start", c.time.cfl_start);

@@ -129,6 +129,12 @@ struct TimeSettings {
   SteadyScheme steady_scheme = SteadyScheme::Multistage;
   int implicit_sweeps = 2;           ///< symmetric Gauss-Seidel sweeps per implicit step
   double max_relative_change = 0.5;  ///< implicit step: |d rho|/rho, |d p|/p bound per node
+  /// Steady implicit step: 0 = defect correction (the symmetric Gauss-Seidel sweeps on the
+  /// first-order Jacobian give the update); N > 0 = Newton-Krylov, at most N (F)GMRES
+  /// iterations on the Jacobian of the case's own residual (matrix-free finite differences),
+  /// preconditioned by those sweeps.
+  int krylov_iterations = 0;
+  double krylov_tolerance = 0.1;  ///< Newton-Krylov: linear residual drop that ends the GMRES
   double cfl = 0.8;
   double cfl_start = 0.0;  ///< CFL ramp: from cfl_start (0: no ramp) to cfl over cfl_ramp_steps
   int cfl_ramp_steps = 0;

@@ -22,6 +22,8 @@
 #include <Kokkos_Core.hpp>
 
 #include <algorithm>
+#include <cstdio>  // DEBUG
+#include <cstdlib>  // DEBUG
 #include <array>
 #include <cmath>
 #include <functional>
@@ -46,6 +48,8 @@ struct StepReport {
   kernels::Wrench loads;
   Index first_order_edges = 0;  ///< edges the positivity safeguard set to first order (last stage)
   Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
+  int linear_iterations = 0;    ///< Newton-Krylov step: GMRES iterations taken
+  double linear_drop = 0.0;     ///< Newton-Krylov step: linear residual / initial one
 };
 
 /// \brief What a time-accurate explicit step tells a moving body and asks of it, stage by
@@ -293,8 +297,89 @@ class FlowSolver {
   ///        change density or pressure by more than the case's bound.
   StepReport step_implicit(double cfl) {
     StepReport report = implicit_residual(cfl);
-    implicit_update(report);
+    if (m_case.time.krylov_iterations > 0) {
+      newton_krylov_update(report);
+    } else {
+      implicit_update(report);
+    }
     return report;
+  }
+
+  /// \brief The update of a Newton-Krylov step (time.krylov_iterations > 0), after
+  ///        implicit_residual(): (V_i/dt_i I + dR/dU) dU = -R(U) solved by right-preconditioned
+  ///        FGMRES (Saad, SIAM J. Sci. Comput. 14, 461-469, 1993, doi:10.1137/0914028) with
+  ///        matrix-free products dR/dU z ~ (R(U + eps z) - R(U)) / eps of the case's own
+  ///        residual (second order, limiter and boundary conditions included; Knoll & Keyes
+  ///        2004, doi:10.1016/j.jcp.2003.08.010), preconditioned by the symmetric Gauss-Seidel
+  ///        sweeps on the first-order Jacobian that the defect correction uses alone. The
+  ///        defect correction loses stability at large CFL numbers wherever the first-order
+  ///        Jacobian does not bound the second-order operator (docs/design.md); the Newton step
+  ///        linearises the operator it solves. SU2's NEWTON_KRYLOV option is the same scheme.
+  ///        The GMRES ends at time.krylov_iterations or when the linear residual has dropped by
+  ///        time.krylov_tolerance; the correction is then relaxed as in the defect correction.
+  void newton_krylov_update(StepReport& report) {
+    const int m = m_case.time.krylov_iterations;
+    const Index n = m_mesh.node_count;
+    if (static_cast<int>(m_krylov_z.size()) != m) {
+      m_krylov_v.clear();
+      m_krylov_z.clear();
+      for (int j = 0; j <= m; ++j) m_krylov_v.emplace_back("flow::krylov_v", n);
+      for (int j = 0; j < m; ++j) m_krylov_z.emplace_back("flow::krylov_z", n);
+      m_krylov_r0 = StateView("flow::krylov_r0", n);
+    }
+    prepare_implicit_blocks(false, true);
+    Kokkos::deep_copy(m_krylov_r0, m_work.residual);
+    const double beta = std::sqrt(dot(m_krylov_r0, m_krylov_r0));
+    report.linear_iterations = 0;
+    report.linear_drop = 1.0;
+    if (!(beta > 0.0)) return finish_newton_krylov(report, false);
+    scale_into(m_krylov_v[0], m_krylov_r0, -1.0 / beta);
+    const double u_norm = std::sqrt(dot(m_work.stage_start, m_work.stage_start));
+    std::vector<std::vector<double>> h(m + 1, std::vector<double>(m, 0.0));
+    std::vector<double> g(m + 1, 0.0), cs(m, 0.0), sn(m, 0.0);
+    g[0] = beta;
+    int k = 0;
+    for (int j = 0; j < m; ++j) {
+      // z_j = P^-1 v_j: the sweeps solve P dU = -r for the residual r, so r = -v_j.
+      scale_into(m_krylov_z[j], m_krylov_v[j], -1.0);
+      kernels::implicit_solve(m_mesh, m_work, m_implicit, m_krylov_z[j], m_flux, m_gas);
+      Kokkos::deep_copy(m_krylov_z[j], m_implicit.correction);
+      apply_newton_operator(m_krylov_z[j], m_krylov_v[j + 1], u_norm);
+      for (int i = 0; i <= j; ++i) {
+        h[i][j] = dot(m_krylov_v[j + 1], m_krylov_v[i]);
+        axpy(m_krylov_v[j + 1], -h[i][j], m_krylov_v[i]);
+      }
+      h[j + 1][j] = std::sqrt(dot(m_krylov_v[j + 1], m_krylov_v[j + 1]));
+      for (int i = 0; i < j; ++i) {
+        const double t = cs[i] * h[i][j] + sn[i] * h[i + 1][j];
+        h[i + 1][j] = -sn[i] * h[i][j] + cs[i] * h[i + 1][j];
+        h[i][j] = t;
+      }
+      const double r = std::hypot(h[j][j], h[j + 1][j]);
+      cs[j] = r > 0.0 ? h[j][j] / r : 1.0;
+      sn[j] = r > 0.0 ? h[j + 1][j] / r : 0.0;
+      const double next = h[j + 1][j];
+      h[j][j] = r;
+      h[j + 1][j] = 0.0;
+      g[j + 1] = -sn[j] * g[j];
+      g[j] = cs[j] * g[j];
+      k = j + 1;
+      if (!(next > 0.0) || std::abs(g[j + 1]) <= m_case.time.krylov_tolerance * beta) break;
+      scale_into(m_krylov_v[j + 1], m_krylov_v[j + 1], 1.0 / next);
+    }
+    // y = H^-1 g (upper triangular k x k), dU = sum_j y_j z_j.
+    std::vector<double> y(k, 0.0);
+    for (int i = k - 1; i >= 0; --i) {
+      double t = g[i];
+      for (int l = i + 1; l < k; ++l) t -= h[i][l] * y[l];
+      y[i] = h[i][i] != 0.0 ? t / h[i][i] : 0.0;
+    }
+    Kokkos::deep_copy(m_implicit.correction, 0.0);
+    for (int j = 0; j < k; ++j) axpy(m_implicit.correction, y[j], m_krylov_z[j]);
+    report.linear_iterations = k;
+    report.linear_drop = std::abs(g[k]) / beta;
+    if (std::getenv("REDYN_DEBUG_KRYLOV")) std::fprintf(stderr, "krylov %d %.3e\n", k, report.linear_drop);  // DEBUG
+    finish_newton_krylov(report, true);
   }
 
   /// \brief The first half of step_implicit(): the state kept, the residual, its norms and
@@ -594,6 +679,77 @@ class FlowSolver {
     return o;
   }
 
+  using StateView = typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView;
+
+  /// \brief sum over nodes and variables of a(i, v) b(i, v), in a deterministic order.
+  double dot(const StateView& a, const StateView& b) const {
+    return m_node_sum("flow::krylov_dot", 0, m_mesh.node_count,
+                      KOKKOS_LAMBDA(const Index i, double(&out)[nvar]) {
+                        for (int v = 0; v < nvar; ++v) out[0] += a(i, v) * b(i, v);
+                      })[0];
+  }
+  /// \brief y <- y + a x.
+  void axpy(const StateView& y, double a, const StateView& x) const {
+    Kokkos::parallel_for(
+        "flow::krylov_axpy", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (int v = 0; v < nvar; ++v) y(i, v) += a * x(i, v);
+        });
+  }
+  /// \brief y <- a x (y may be x).
+  void scale_into(const StateView& y, const StateView& x, double a) const {
+    Kokkos::parallel_for(
+        "flow::krylov_scale", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (int v = 0; v < nvar; ++v) y(i, v) = a * x(i, v);
+        });
+  }
+
+  /// \brief w = V_i/dt_i z + (R(U + eps z) - R(U)) / eps at the step's state U (stage_start,
+  ///        residual R(U) in m_krylov_r0, local steps kept), with eps = 1e-7 (1 + |U|) / |z|
+  ///        (Knoll & Keyes 2004, eq. 11). Leaves U and its primitives as they were.
+  void apply_newton_operator(const StateView& z, const StateView& w, double u_norm) {
+    const double z_norm = std::sqrt(dot(z, z));
+    const auto u = m_work.conservative;
+    const auto u0 = m_work.stage_start;
+    const auto r = m_work.residual;
+    const auto r0 = m_krylov_r0;
+    const auto volumes = m_mesh.dual_volumes;
+    const auto dt = m_work.time_step;
+    if (!(z_norm > 0.0)) {
+      Kokkos::deep_copy(w, 0.0);
+      return;
+    }
+    const double eps = 1e-7 * (1.0 + u_norm) / z_norm;
+    Kokkos::parallel_for(
+        "flow::krylov_perturb", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (int v = 0; v < nvar; ++v) u(i, v) = u0(i, v) + eps * z(i, v);
+        });
+    evaluate_residual(0.0, false);
+    Kokkos::parallel_for(
+        "flow::krylov_product", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          const double d = volumes(i) / dt(i);
+          for (int v = 0; v < nvar; ++v) w(i, v) = d * z(i, v) + (r(i, v) - r0(i, v)) / eps;
+        });
+    Kokkos::deep_copy(m_work.conservative, m_work.stage_start);
+    kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
+  }
+
+  /// \brief The end of a Newton-Krylov step: the residual of the step's state back in the
+  ///        workspace, the relaxed update (when `update`), check, primitives, loads.
+  void finish_newton_krylov(StepReport& report, bool update) {
+    Kokkos::deep_copy(m_work.residual, m_krylov_r0);
+    if (update) {
+      report.relaxed_nodes =
+          kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);
+      check_state();
+    }
+    kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
+    report.loads = loads();
+  }
+
   static kernels::ImplicitOptions implicit_options(const FlowCase& c) {
     kernels::ImplicitOptions o;
     o.sweeps = c.time.implicit_sweeps;
@@ -712,6 +868,8 @@ class FlowSolver {
   kernels::DeterministicSum<nvar, ExecSpace> m_node_sum;
   kernels::DeterministicSum<6, ExecSpace> m_load_sum;
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
+  std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
+  typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;
   std::vector<kernels::PatchCondition<Dim>> m_patches;
   std::vector<std::array<Index, 2>> m_load_ranges;
   double m_time = 0.0;
