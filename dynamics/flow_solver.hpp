@@ -329,6 +329,22 @@ class FlowSolver {
     }
     prepare_implicit_blocks(false, true);
     Kokkos::deep_copy(m_krylov_r0, m_work.residual);
+    if (const char* dump = std::getenv("REDYN_DUMP_RESIDUAL")) {  // DEBUG
+      static int calls = 0;
+      if (++calls % 50 == 0) {
+        auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_work.residual);
+        auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_mesh.coordinates);
+        auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_mesh.dual_volumes);
+        auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_work.primitive);
+        FILE* f = std::fopen((std::string(dump) + std::to_string(calls) + ".txt").c_str(), "w");
+        for (Index i = 0; i < n; ++i) {
+          std::fprintf(f, "%d %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e\n", int(i), x(i, 0), x(i, 1),
+                       v(i), r(i, 0) / v(i), r(i, nvar - 1) / v(i), w(i, 0), w(i, 1), w(i, 2),
+                       w(i, nvar - 1));
+        }
+        std::fclose(f);
+      }
+    }
     const double beta = std::sqrt(dot(m_krylov_r0, m_krylov_r0));
     report.linear_iterations = 0;
     report.linear_drop = 1.0;
