@@ -190,10 +190,11 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 21> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 22> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
+                                                     "cfl_adapt",
                                                      "end_time",
                                                      "max_steps",
                                                      "residual_drop_orders",
@@ -934,6 +935,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "cfl", time.cfl, kPositive);
   read(s, "cfl_start", time.cfl_start, kNonNegative);
   read(s, "cfl_ramp_steps", time.cfl_ramp_steps, IntRange{0});
+  read(s, "cfl_adapt", time.cfl_adapt);
   const bool end_time_given = read(s, "end_time", time.end_time, kNonNegative);
   read(s, "max_steps", time.max_steps, IntRange{1});
   read(s, "residual_drop_orders", time.residual_drop_orders, kPositive);
@@ -1521,6 +1523,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.number("cfl", c.time.cfl);
   out.number("cfl_start", c.time.cfl_start);
   out.integer("cfl_ramp_steps", c.time.cfl_ramp_steps);
+  out.boolean("cfl_adapt", c.time.cfl_adapt);
   out.number("end_time", c.time.end_time);
   out.integer("max_steps", c.time.max_steps);
   out.number("residual_drop_orders", c.time.residual_drop_orders);

@@ -138,6 +138,11 @@ struct TimeSettings {
   double cfl = 0.8;
   double cfl_start = 0.0;  ///< CFL ramp: from cfl_start (0: no ramp) to cfl over cfl_ramp_steps
   int cfl_ramp_steps = 0;
+  /// Steady runs: switched evolution relaxation (Mulder & van Leer, J. Comput. Phys. 59,
+  /// 232-246, 1985, doi:10.1016/0021-9991(85)90144-5) instead of the ramp: the CFL number of
+  /// step n is cfl_start r_ref / r_{n-1} within [cfl_start, cfl] (r the density residual,
+  /// r_ref the first step's, taken again at the switch to second order).
+  bool cfl_adapt = false;
   double end_time = 0.0;  ///< unsteady: physical end time
   int max_steps = 10000;
   double residual_drop_orders = 8.0;   ///< steady: stop when the density residual dropped this much

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -60,6 +61,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   std::vector<double> first_residual;
   StoppingRule stopping(c);
   int step = 0;
+  double ser_reference = 0.0, ser_previous = 0.0;  // time.cfl_adapt: residuals r_ref, r_{n-1}
   // Residual evaluations per step: three stages, or one for the implicit step.
   const int stages =
       !unsteady && c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit ? 1 : 3;
@@ -84,6 +86,14 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       double cfl = c.time.cfl;
       if (c.time.cfl_start > 0.0 && c.time.cfl_ramp_steps > 0 && step <= c.time.cfl_ramp_steps) {
         cfl = c.time.cfl_start + (c.time.cfl - c.time.cfl_start) * step / c.time.cfl_ramp_steps;
+      }
+      if (c.time.cfl_adapt && !unsteady) {
+        // Switched evolution relaxation; the residual of the previous step sets this step's CFL.
+        if (step == c.numerics.first_order_steps + 1 && step > 1) ser_reference = 0.0;
+        const double low = c.time.cfl_start > 0.0 ? std::min(c.time.cfl_start, c.time.cfl) : c.time.cfl;
+        cfl = ser_reference > 0.0 && ser_previous > 0.0
+                  ? std::clamp(low * ser_reference / ser_previous, low, c.time.cfl)
+                  : low;
       }
       const bool implicit = c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit;
       StepReport report;
@@ -194,6 +204,10 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       record.dt = report.dt;
       record.cfl = cfl;
       record.residual = report.residual;
+      if (!report.residual.empty()) {
+        ser_previous = report.residual[0];
+        if (!(ser_reference > 0.0)) ser_reference = ser_previous;
+      }
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
       record.dual_time = dual;

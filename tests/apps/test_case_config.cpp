@@ -54,7 +54,7 @@ numerics: {flux: ausm+up, entropy_fix: 0.2, linear_wave_fix: 0.05, order: 1, gra
 time: {mode: unsteady, cfl: 0.5, cfl_start: 0.1, cfl_ramp_steps: 50, end_time: 0.2,
        max_steps: 500, residual_drop_orders: 6, coefficient_tolerance: 1e-6,
        coefficient_window: 20, scheme: implicit, implicit_sweeps: 5, max_relative_change: 0.3,
-       krylov_iterations: 12, krylov_tolerance: 0.05}
+       krylov_iterations: 12, krylov_tolerance: 0.05, cfl_adapt: true}
 loads: {patches: [wall, plane], reference_area: 2, reference_length: 0.5,
         moment_point: [0.3, 0.1]}
 output: {history_interval: 5, solution_interval: 100, surface: false, progress: never}
@@ -195,6 +195,7 @@ TEST_CASE("A case with every key parses to the expected settings") {
   CHECK(c.time.max_relative_change == 0.3);
   CHECK(c.time.krylov_iterations == 12);
   CHECK(c.time.krylov_tolerance == 0.05);
+  CHECK(c.time.cfl_adapt);
 
   CHECK(c.loads.patches == std::vector<std::string>{"wall", "plane"});
   CHECK(c.loads.reference_area == 2.0);
@@ -301,6 +302,7 @@ TEST_CASE("parse(resolved(c)) == c") {
                             "max_relative_change:",
                             "krylov_iterations: 12",
                             "krylov_tolerance: 0.05",
+                            "cfl_adapt: true",
                             "loads:",
                             "patches: [wall, plane]",
                             "reference_area:",
@@ -614,6 +616,10 @@ std::vector<BadCase> bad_cases() {
        kValid + "time: {krylov_tolerance: 1}\n",
        3,
        {"key 'time.krylov_tolerance'", "must be in (0, 1), got 1"}},
+      {"CFL adaptation not a boolean",
+       kValid + "time: {cfl_adapt: 3}\n",
+       3,
+       {"key 'time.cfl_adapt'", "expected true or false"}},
       {"negative Krylov iterations",
        kValid + "time: {krylov_iterations: -1}\n",
        3,
