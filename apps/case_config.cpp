@@ -1257,7 +1257,20 @@ FlowCase CaseReader::read(const std::string& yaml_text) {
     read_numerics(section(*numerics), flow_case.numerics);
   }
   if (const Entry* time = top.find("time")) {
-    read_time(section(*time), flow_case.time);
+    const Section time_section = section(*time);
+    read_time(time_section, flow_case.time);
+    if (grids) {
+      // The Chimera time loop couples the grids' defect-correction steps.
+      const bool newton = flow_case.time.krylov_iterations > 0;
+      for (const std::string_view key : {"krylov_iterations", "cfl_adapt"}) {
+        const bool used = key == "cfl_adapt" ? flow_case.time.cfl_adapt : newton;
+        if (const Entry* entry = time_section.find(key); entry && used) {
+          fail_key(entry->key_node.Mark(), entry->path,
+                   "applies only to a single-grid case (a Chimera case uses the defect "
+                   "correction and the CFL ramp)");
+        }
+      }
+    }
   }
   if (const Entry* loads = top.find("loads")) {
     read_loads(section(*loads), flow_case);

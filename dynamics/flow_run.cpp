@@ -90,7 +90,8 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       if (c.time.cfl_adapt && !unsteady) {
         // Switched evolution relaxation; the residual of the previous step sets this step's CFL.
         if (step == c.numerics.first_order_steps + 1 && step > 1) ser_reference = 0.0;
-        const double low = c.time.cfl_start > 0.0 ? std::min(c.time.cfl_start, c.time.cfl) : c.time.cfl;
+        const double low =
+            c.time.cfl_start > 0.0 ? std::min(c.time.cfl_start, c.time.cfl) : c.time.cfl;
         cfl = ser_reference > 0.0 && ser_previous > 0.0
                   ? std::clamp(low * ser_reference / ser_previous, low, c.time.cfl)
                   : low;

@@ -22,8 +22,6 @@
 #include <Kokkos_Core.hpp>
 
 #include <algorithm>
-#include <cstdio>  // DEBUG
-#include <cstdlib>  // DEBUG
 #include <array>
 #include <cmath>
 #include <functional>
@@ -329,22 +327,6 @@ class FlowSolver {
     }
     prepare_implicit_blocks(false, true);
     Kokkos::deep_copy(m_krylov_r0, m_work.residual);
-    if (const char* dump = std::getenv("REDYN_DUMP_RESIDUAL")) {  // DEBUG
-      static int calls = 0;
-      if (++calls % 50 == 0) {
-        auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_work.residual);
-        auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_mesh.coordinates);
-        auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_mesh.dual_volumes);
-        auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), m_work.primitive);
-        FILE* f = std::fopen((std::string(dump) + std::to_string(calls) + ".txt").c_str(), "w");
-        for (Index i = 0; i < n; ++i) {
-          std::fprintf(f, "%d %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e\n", int(i), x(i, 0), x(i, 1),
-                       v(i), r(i, 0) / v(i), r(i, nvar - 1) / v(i), w(i, 0), w(i, 1), w(i, 2),
-                       w(i, nvar - 1));
-        }
-        std::fclose(f);
-      }
-    }
     const double beta = std::sqrt(dot(m_krylov_r0, m_krylov_r0));
     report.linear_iterations = 0;
     report.linear_drop = 1.0;
@@ -394,7 +376,6 @@ class FlowSolver {
     for (int j = 0; j < k; ++j) axpy(m_implicit.correction, y[j], m_krylov_z[j]);
     report.linear_iterations = k;
     report.linear_drop = std::abs(g[k]) / beta;
-    if (std::getenv("REDYN_DEBUG_KRYLOV")) std::fprintf(stderr, "krylov %d %.3e\n", k, report.linear_drop);  // DEBUG
     finish_newton_krylov(report, true);
   }
 
@@ -699,10 +680,10 @@ class FlowSolver {
 
   /// \brief sum over nodes and variables of a(i, v) b(i, v), in a deterministic order.
   double dot(const StateView& a, const StateView& b) const {
-    return m_node_sum("flow::krylov_dot", 0, m_mesh.node_count,
-                      KOKKOS_LAMBDA(const Index i, double(&out)[nvar]) {
-                        for (int v = 0; v < nvar; ++v) out[0] += a(i, v) * b(i, v);
-                      })[0];
+    return m_node_sum(
+        "flow::krylov_dot", 0, m_mesh.node_count, KOKKOS_LAMBDA(const Index i, double(&out)[nvar]) {
+          for (int v = 0; v < nvar; ++v) out[0] += a(i, v) * b(i, v);
+        })[0];
   }
   /// \brief y <- y + a x.
   void axpy(const StateView& y, double a, const StateView& x) const {

@@ -940,6 +940,11 @@ TEST_CASE("Chimera cases: mistakes are named with their key and line") {
   CHECK_THAT(chimera_error("name: x\nmesh: \"naca\"\nboundaries: {wall: {type: slip_wall}}\n"
                            "chimera: {interfaces: []}\n"),
              Catch::Contains("applies only to a case with 'grids'"));
+  CHECK_THAT(chimera_error(base + "time: {krylov_iterations: 10}\n"),
+             Catch::Contains("time.krylov_iterations") &&
+                 Catch::Contains("applies only to a single-grid case"));
+  CHECK_THAT(chimera_error(base + "time: {cfl_adapt: true}\n"),
+             Catch::Contains("time.cfl_adapt") && Catch::Contains("cases/bad.yaml:18:"));
 }
 
 TEST_CASE("motion.periodicity parses, round-trips and rejects what cannot be checked") {
