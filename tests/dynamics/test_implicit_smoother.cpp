@@ -177,3 +177,56 @@ TEST_CASE("first-order implicit steady solver converges 8 orders on a small subs
   CHECK(r.converged);
   CHECK(r.residual_drop_orders >= 8.0);
 }
+
+TEST_CASE("second-order Newton-Krylov steps converge to the defect correction's steady state",
+          "[unit]") {
+  const std::string spec = "cylinder(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  dynamics::FlowCase c;
+  c.source = "test";
+  c.freestream.mach = 0.3;
+  c.freestream.alpha_deg = 2.0;
+  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
+  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
+  c.loads.patches = {"wall"};
+  c.numerics.order = 2;
+  c.numerics.first_order_steps = 20;
+  c.time.mode = dynamics::TimeSettings::Mode::Steady;
+  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
+  c.time.residual_drop_orders = 8.0;
+  // Reference: the defect correction at a CFL number it tolerates.
+  dynamics::FlowCase defect = c;
+  defect.time.implicit_sweeps = 4;
+  defect.time.cfl = 20.0;
+  defect.time.cfl_start = 2.0;
+  defect.time.cfl_ramp_steps = 50;
+  defect.time.max_steps = 3000;
+  const dynamics::RunResult reference = dynamics::run_flow_case(defect, zone, {});
+  INFO("defect correction: " << reference.stop_reason << " after " << reference.iterations
+                             << " steps");
+  REQUIRE(reference.converged);
+
+  dynamics::FlowCase newton = c;
+  newton.time.implicit_sweeps = 2;
+  newton.time.krylov_iterations = 20;
+  newton.time.cfl = 1000.0;
+  newton.time.cfl_start = 5.0;
+  newton.time.max_steps = 400;
+  for (const bool adapt : {false, true}) {
+    newton.time.cfl_adapt = adapt;
+    newton.time.cfl_ramp_steps = adapt ? 0 : 50;
+    const dynamics::RunResult r = dynamics::run_flow_case(newton, zone, {});
+    INFO("Newton-Krylov, cfl_adapt " << adapt << ": " << r.stop_reason << " after " << r.iterations
+                                     << " steps");
+    CHECK(r.converged);
+    CHECK(r.iterations < reference.iterations);
+    // Both stop 8 orders down: the same discrete steady state to that accuracy.
+    REQUIRE(r.coefficients.size() == reference.coefficients.size());
+    for (std::size_t k = 0; k < r.coefficients.size(); ++k) {
+      INFO(r.coefficients[k].first << " " << r.coefficients[k].second << " vs "
+                                   << reference.coefficients[k].second);
+      CHECK(std::abs(r.coefficients[k].second - reference.coefficients[k].second) <= 1e-6);
+    }
+  }
+}
