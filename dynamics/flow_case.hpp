@@ -141,7 +141,9 @@ struct TimeSettings {
   /// Steady runs: switched evolution relaxation (Mulder & van Leer, J. Comput. Phys. 59,
   /// 232-246, 1985, doi:10.1016/0021-9991(85)90144-5) instead of the ramp: the CFL number of
   /// step n is cfl_start r_ref / r_{n-1} within [cfl_start, cfl] (r the density residual,
-  /// r_ref the first step's, taken again at the switch to second order).
+  /// r_ref the first step's, taken again at the switch to second order). With Newton-Krylov
+  /// steps also bounded as SU2's CFL_ADAPT does: a step whose linear residual fell by less than
+  /// half bounds the next CFL numbers by half its own, a bound that then grows 10 % per step.
   bool cfl_adapt = false;
   double end_time = 0.0;  ///< unsteady: physical end time
   int max_steps = 10000;

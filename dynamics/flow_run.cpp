@@ -62,6 +62,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   StoppingRule stopping(c);
   int step = 0;
   double ser_reference = 0.0, ser_previous = 0.0;  // time.cfl_adapt: residuals r_ref, r_{n-1}
+  double cfl_bound = 0.0;  // time.cfl_adapt with Newton-Krylov: from stagnated linear solves
   // Residual evaluations per step: three stages, or one for the implicit step.
   const int stages =
       !unsteady && c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit ? 1 : 3;
@@ -95,6 +96,8 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         cfl = ser_reference > 0.0 && ser_previous > 0.0
                   ? std::clamp(low * ser_reference / ser_previous, low, c.time.cfl)
                   : low;
+        // Newton-Krylov: a linear solve that stagnated bounds the CFL (as SU2's CFL_ADAPT).
+        if (cfl_bound > 0.0) cfl = std::max(low, std::min(cfl, cfl_bound));
       }
       const bool implicit = c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit;
       StepReport report;
@@ -209,6 +212,16 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         ser_previous = report.residual[0];
         if (!(ser_reference > 0.0)) ser_reference = ser_previous;
       }
+      if (c.time.cfl_adapt && c.time.krylov_iterations > 0 && report.linear_iterations > 0) {
+        // Halved below this step's CFL when the linear residual fell by less than half, then
+        // let grow by 10 % per step.
+        if (report.linear_drop > 0.5) {
+          cfl_bound = 0.5 * cfl;
+        } else if (cfl_bound > 0.0) {
+          cfl_bound = 1.1 * cfl_bound;
+          if (cfl_bound >= c.time.cfl) cfl_bound = 0.0;
+        }
+      }
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
       record.dual_time = dual;
@@ -225,8 +238,15 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       result.iterations = step;
       result.time = solver.time();
       result.residual_drop_orders = std::max(result.residual_drop_orders, drop);
-      if (observer.on_step && (step % std::max(1, c.output.history_interval) == 0 || step == 1)) {
-        observer.on_step(record);
+      // The history ends with the last step, whatever the interval (a run that stops off it).
+      bool recorded = false;
+      const auto record_step = [&] {
+        if (observer.on_step && !recorded) observer.on_step(record);
+        recorded = true;
+      };
+      if (step % std::max(1, c.output.history_interval) == 0 || step == 1 ||
+          step == c.time.max_steps) {
+        record_step();
       }
       if (observer.on_solution && c.output.solution_interval > 0 &&
           step % c.output.solution_interval == 0) {
@@ -278,11 +298,15 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         if (control.stop_requested()) {
           result.converged = true;
           result.stop_reason = *control.stop_requested();
+          record_step();
           break;
         }
       }
       if (held) continue;
-      if (stopping.stop_after(record, drop, result)) break;
+      if (stopping.stop_after(record, drop, result)) {
+        record_step();
+        break;
+      }
     }
     if (result.stop_reason.empty()) result.stop_reason = "maximum number of steps reached";
   } catch (const DivergenceError& e) {
