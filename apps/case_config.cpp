@@ -191,10 +191,11 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 19> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 22> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
+                                                     "cfl_adapt",
                                                      "end_time",
                                                      "max_steps",
                                                      "residual_drop_orders",
@@ -202,6 +203,8 @@ constexpr std::array<std::string_view, 19> kTimeKeys{"mode",
                                                      "coefficient_window",
                                                      "scheme",
                                                      "implicit_sweeps",
+                                                     "krylov_iterations",
+                                                     "krylov_tolerance",
                                                      "max_relative_change",
                                                      "unsteady_scheme",
                                                      "time_step",
@@ -926,10 +929,13 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "mode", time.mode, kTimeModes);
   read(s, "scheme", time.steady_scheme, kSteadySchemes);
   read(s, "implicit_sweeps", time.implicit_sweeps, IntRange{1, 100});
+  read(s, "krylov_iterations", time.krylov_iterations, IntRange{0, 200});
+  read(s, "krylov_tolerance", time.krylov_tolerance, Range{0.0, true, 1.0, true});
   read(s, "max_relative_change", time.max_relative_change, Range{0.0, true, 1.0, false});
   read(s, "cfl", time.cfl, kPositive);
   read(s, "cfl_start", time.cfl_start, kNonNegative);
   read(s, "cfl_ramp_steps", time.cfl_ramp_steps, IntRange{0});
+  read(s, "cfl_adapt", time.cfl_adapt);
   const bool end_time_given = read(s, "end_time", time.end_time, kNonNegative);
   read(s, "max_steps", time.max_steps, IntRange{1});
   read(s, "residual_drop_orders", time.residual_drop_orders, kPositive);
@@ -1265,7 +1271,20 @@ FlowCase CaseReader::read(const std::string& yaml_text) {
     read_numerics(section(*numerics), flow_case.numerics);
   }
   if (const Entry* time = top.find("time")) {
-    read_time(section(*time), flow_case.time);
+    const Section time_section = section(*time);
+    read_time(time_section, flow_case.time);
+    if (grids) {
+      // The Chimera time loop couples the grids' defect-correction steps.
+      const bool newton = flow_case.time.krylov_iterations > 0;
+      for (const std::string_view key : {"krylov_iterations", "cfl_adapt"}) {
+        const bool used = key == "cfl_adapt" ? flow_case.time.cfl_adapt : newton;
+        if (const Entry* entry = time_section.find(key); entry && used) {
+          fail_key(entry->key_node.Mark(), entry->path,
+                   "applies only to a single-grid case (a Chimera case uses the defect "
+                   "correction and the CFL ramp)");
+        }
+      }
+    }
   }
   if (const Entry* loads = top.find("loads")) {
     read_loads(section(*loads), flow_case);
@@ -1526,10 +1545,13 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.line("mode", name_of(kTimeModes, c.time.mode));
   out.line("scheme", name_of(kSteadySchemes, c.time.steady_scheme));
   out.integer("implicit_sweeps", c.time.implicit_sweeps);
+  out.integer("krylov_iterations", c.time.krylov_iterations);
+  out.number("krylov_tolerance", c.time.krylov_tolerance);
   out.number("max_relative_change", c.time.max_relative_change);
   out.number("cfl", c.time.cfl);
   out.number("cfl_start", c.time.cfl_start);
   out.integer("cfl_ramp_steps", c.time.cfl_ramp_steps);
+  out.boolean("cfl_adapt", c.time.cfl_adapt);
   out.number("end_time", c.time.end_time);
   out.integer("max_steps", c.time.max_steps);
   out.number("residual_drop_orders", c.time.residual_drop_orders);

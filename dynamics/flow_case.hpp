@@ -129,9 +129,22 @@ struct TimeSettings {
   SteadyScheme steady_scheme = SteadyScheme::Multistage;
   int implicit_sweeps = 2;           ///< symmetric Gauss-Seidel sweeps per implicit step
   double max_relative_change = 0.5;  ///< implicit step: |d rho|/rho, |d p|/p bound per node
+  /// Steady implicit step: 0 = defect correction (the symmetric Gauss-Seidel sweeps on the
+  /// first-order Jacobian give the update); N > 0 = Newton-Krylov, at most N (F)GMRES
+  /// iterations on the Jacobian of the case's own residual (matrix-free finite differences),
+  /// preconditioned by those sweeps.
+  int krylov_iterations = 0;
+  double krylov_tolerance = 0.1;  ///< Newton-Krylov: linear residual drop that ends the GMRES
   double cfl = 0.8;
   double cfl_start = 0.0;  ///< CFL ramp: from cfl_start (0: no ramp) to cfl over cfl_ramp_steps
   int cfl_ramp_steps = 0;
+  /// Steady runs: switched evolution relaxation (Mulder & van Leer, J. Comput. Phys. 59,
+  /// 232-246, 1985, doi:10.1016/0021-9991(85)90144-5) instead of the ramp: the CFL number of
+  /// step n is cfl_start r_ref / r_{n-1} within [cfl_start, cfl] (r the density residual,
+  /// r_ref the first step's, taken again at the switch to second order). With Newton-Krylov
+  /// steps also bounded as SU2's CFL_ADAPT does: a step whose linear residual fell by less than
+  /// half bounds the next CFL numbers by half its own, a bound that then grows 10 % per step.
+  bool cfl_adapt = false;
   double end_time = 0.0;  ///< unsteady: physical end time
   int max_steps = 10000;
   double residual_drop_orders = 8.0;   ///< steady: stop when the density residual dropped this much
