@@ -37,8 +37,8 @@ void compute_primitives(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count
 }
 
 /// \brief Flux through every edge's dual face with the scheme `flux` and the edge states of
-///        `states` (kernels::MusclEdgeStates, first or second order) through the face moving
-///        with the mesh's edge_face_speeds (ALE), and the edge's wave speed |u.n - x_t.n| +
+///        `states` (kernels::MusclEdgeStates::reconstruct, first or second order) through the face
+///        moving with the mesh's edge_face_speeds (ALE), and the edge's wave speed |u.n - x_t.n| +
 ///        c|n| for the time step.
 template <int Dim, class ExecSpace, class Flux, class EdgeStates>
 void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
@@ -61,14 +61,15 @@ void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           n[k] = normals(e, k);
           area2 += n[k] * n[k];
         }
+        // Node states loaded once, for the edge states and the wave speed.
+        const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
+        const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
         Primitive<Dim> left, right;
-        states(prim, e, i, j, left, right);
+        states.reconstruct(e, i, j, wi, wj, left, right);
         const double face_speed = face_speeds(e);
         store(edge_flux, e, flux(left, right, n, gas, face_speed));
         // Wave speed from the node states (not the reconstructed ones): the time step must not
         // depend on the limiter.
-        const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
-        const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
         const double vn = 0.5 * (normal_velocity(wi, n) + normal_velocity(wj, n)) - face_speed;
         const double c = 0.5 * (gas.sound_speed(wi.rho, wi.p) + gas.sound_speed(wj.rho, wj.p));
         wave_speed(e) = compat::abs(vn) + c * compat::sqrt(area2);

@@ -60,7 +60,7 @@ KOKKOS_INLINE_FUNCTION double& primitive_component(Primitive<Dim>& w, int v) {
 ///        comment); the increments are g . dx / 2 formed as in compute_limiters(), so that the
 ///        Barth-Jespersen bounds hold for the states returned here.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION MusclStates<Dim> muscl_states(
+KOKKOS_FORCEINLINE_FUNCTION MusclStates<Dim> muscl_states(
     ReconstructionOrder order, const Vector<Dim>& dx, const Primitive<Dim>& w_i,
     const Primitive<Dim>& w_j, const NodeGradient<Dim>& g_i, const NodeGradient<Dim>& g_j,
     const NodeLimiter<Dim>& phi_i, const NodeLimiter<Dim>& phi_j) {
@@ -153,10 +153,25 @@ struct MusclEdgeStates {
   KOKKOS_INLINE_FUNCTION void operator()(const PrimitiveView& w, Index e, Index i, Index j,
                                          Primitive<D>& left, Primitive<D>& right) const {
     static_assert(D == Dim);
-    MusclStates<Dim> s = muscl_edge_states<Dim>(order, coordinates, w, gradients, limiter, i, j);
-    const bool fallback =
-        positivity_safeguard && order != ReconstructionOrder::First &&
-        apply_positivity_fallback(s, node_primitive<Dim>(w, i), node_primitive<Dim>(w, j));
+    reconstruct(e, i, j, node_primitive<Dim>(w, i), node_primitive<Dim>(w, j), left, right);
+  }
+
+  /// \brief The same from the node states w_i, w_j already in registers (the edge-flux kernel
+  ///        loads them once for the states and the wave speed). Forced inline: as a call, the
+  ///        states went through memory and cost more than the reconstruction itself.
+  KOKKOS_FORCEINLINE_FUNCTION void reconstruct(Index e, Index i, Index j, const Primitive<Dim>& w_i,
+                                               const Primitive<Dim>& w_j, Primitive<Dim>& left,
+                                               Primitive<Dim>& right) const {
+    MusclStates<Dim> s{w_i, w_j};
+    if (order != ReconstructionOrder::First) {
+      Vector<Dim> dx;
+      for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - coordinates(i, k);
+      s = muscl_states(order, dx, w_i, w_j, node_gradient<Dim>(gradients, i),
+                       node_gradient<Dim>(gradients, j), node_limiter<Dim>(limiter, i),
+                       node_limiter<Dim>(limiter, j));
+    }
+    const bool fallback = positivity_safeguard && order != ReconstructionOrder::First &&
+                          apply_positivity_fallback(s, w_i, w_j);
     first_order_edges(e) = fallback ? 1 : 0;
     left = s.left;
     right = s.right;

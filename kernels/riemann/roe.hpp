@@ -63,10 +63,11 @@ struct RoeFlux {
   double linear_wave_fix = 0.0;
 
   template <int Dim>
-  KOKKOS_INLINE_FUNCTION Conservative<Dim> operator()(const Primitive<Dim>& left,
-                                                      const Primitive<Dim>& right,
-                                                      const Vector<Dim>& n, const IdealGas& gas,
-                                                      double face_speed = 0.0) const {
+  KOKKOS_FORCEINLINE_FUNCTION Conservative<Dim> operator()(const Primitive<Dim>& left,
+                                                           const Primitive<Dim>& right,
+                                                           const Vector<Dim>& n,
+                                                           const IdealGas& gas,
+                                                           double face_speed = 0.0) const {
     const riemann::UnitFace<Dim> face = riemann::unit_face(n, face_speed);
     const riemann::RoeAverage<Dim> roe = riemann::roe_average(left, right, gas);
     double un = 0.0;  // Roe-averaged absolute normal velocity u~.n^
