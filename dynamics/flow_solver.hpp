@@ -139,14 +139,15 @@ class FlowSolver {
   void evaluate_residual(double cfl, bool update_time_step = true) {
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     if (m_second_order) {
-      kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
-      if (!m_limiter_frozen) {
-        kernels::compute_limiters(m_limiter, m_mesh, m_work.primitive, m_work.gradients,
-                                  m_work.limiter);
+      if (m_limiter_frozen) {
+        kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
+      } else {
+        kernels::compute_gradients_and_limiters(m_gradient, m_limiter, m_mesh, m_work.primitive,
+                                                m_work.gradients, m_work.limiter);
       }
     }
-    kernels::compute_edge_fluxes(m_mesh, m_work, m_flux, m_states, m_gas);
-    kernels::compute_boundary_fluxes(m_mesh, m_work, m_patches, m_gas);
+    kernels::compute_edge_fluxes(m_mesh, m_work, m_flux, m_states, m_gas, update_time_step);
+    kernels::compute_boundary_fluxes(m_mesh, m_work, m_patches, m_gas, update_time_step);
     kernels::gather_residual(m_mesh, m_work, cfl, update_time_step);
     if (m_blanking.extent(0) > 0) {
       // Classical Chimera: hole and fringe nodes are not computed (their residual is zero, so

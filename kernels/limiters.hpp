@@ -37,6 +37,7 @@
 ///   - None: phi = 1.
 
 #include "kernels/gas.hpp"
+#include "kernels/gradients.hpp"
 #include "kernels/kokkos_compat.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/device_mesh.hpp"
@@ -180,10 +181,112 @@ Limiter<Dim, ExecSpace> make_limiter(const mesh::DeviceMesh<Dim, ExecSpace>& mes
   return limiter;
 }
 
+namespace limiter_detail {
+
+/// \brief What the per-node limiter needs besides the mesh: the type as flags and the
+///        Venkatakrishnan-Wang eps_v^2.
+template <int Dim>
+struct Settings {
+  bool wang = false;
+  bool venkatakrishnan = false;
+  double tau = 0.0;
+  double wang_eps2[Dim + 2] = {};
+};
+
+/// \brief The settings of `limiter` for the primitives `w`: for Venkatakrishnan-Wang,
+///        eps_v^2 = (eps' range_v)^2 from the grid-wide range of each primitive (Min/Max
+///        reductions are exact, so every backend gives the same bits).
+template <int Dim, class ExecSpace, class PrimitiveView>
+Settings<Dim> settings(const Limiter<Dim, ExecSpace>& limiter, const PrimitiveView& w) {
+  constexpr int nvar = variable_count<Dim>;
+  Settings<Dim> s;
+  s.wang = limiter.type == LimiterType::VenkatakrishnanWang;
+  s.venkatakrishnan = s.wang || limiter.type == LimiterType::Venkatakrishnan;
+  s.tau = limiter.barth_jespersen_roundoff;
+  if (s.wang) {
+    const Kokkos::RangePolicy<ExecSpace> nodes(0, limiter.node_count);
+    for (int v = 0; v < nvar; ++v) {
+      double lo = 0.0, hi = 0.0;
+      Kokkos::parallel_reduce(
+          "kernels::limiter_wang_range", nodes,
+          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmin(m, w(i, v)); },
+          Kokkos::Min<double>(lo));
+      Kokkos::parallel_reduce(
+          "kernels::limiter_wang_range", nodes,
+          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmax(m, w(i, v)); },
+          Kokkos::Max<double>(hi));
+      const double e = limiter.wang_epsilon * (hi - lo);
+      s.wang_eps2[v] = e * e;
+    }
+  }
+  return s;
+}
+
+/// \brief The kernel label of a limiter's per-node pass.
+template <int Dim>
+const char* label(const Settings<Dim>& s) {
+  return s.wang ? "kernels::limiter_venkatakrishnan_wang"
+                : (s.venkatakrishnan ? "kernels::limiter_venkatakrishnan"
+                                     : "kernels::limiter_barth_jespersen");
+}
+
+/// \brief phi of node i (not None) from its value wi, the bounds w_max, w_min over its
+///        neighbourhood and its gradient g, over its ascending edge list: the factors of the
+///        increments g . (x_j - x_i) / 2 to its edge midpoints.
+template <int Dim, class Coordinates, class EdgeNodes, class Offsets, class Edges, class Epsilon2>
+KOKKOS_FORCEINLINE_FUNCTION void node_factors(
+    const Settings<Dim>& s, const Epsilon2& epsilon2, const Coordinates& coordinates,
+    const EdgeNodes& edge_nodes, const Offsets& node_edge_offsets, const Edges& node_edges, Index i,
+    const double (&wi)[Dim + 2], const double (&w_max)[Dim + 2], const double (&w_min)[Dim + 2],
+    const double (&g)[Dim + 2][Dim], double (&phi)[Dim + 2]) {
+  constexpr int nvar = variable_count<Dim>;
+  double to_max[nvar], to_min[nvar], factor[nvar], roundoff[nvar], eps2[nvar];
+  const double eps2_node = s.venkatakrishnan && !s.wang ? epsilon2(i) : 0.0;
+  for (int v = 0; v < nvar; ++v) {
+    to_max[v] = w_max[v] - wi[v];
+    to_min[v] = w_min[v] - wi[v];
+    factor[v] = 1.0;
+    roundoff[v] = s.tau * (to_max[v] - to_min[v]);
+    eps2[v] = s.wang ? s.wang_eps2[v] : eps2_node;
+  }
+  double xi[Dim];
+  for (int k = 0; k < Dim; ++k) xi[k] = coordinates(i, k);
+  const Index begin = node_edge_offsets(i), end = node_edge_offsets(i + 1);
+  for (Index q = begin; q < end; ++q) {
+    const Index e = node_edges(q);
+    const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+    double dx[Dim];
+    for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - xi[k];
+    if (s.venkatakrishnan) {
+      for (int v = 0; v < nvar; ++v) {
+        double projection = 0.0;
+        for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
+        const double delta = 0.5 * projection;
+        factor[v] =
+            compat::fmin(factor[v], venkatakrishnan_factor(delta, to_max[v], to_min[v], eps2[v]));
+      }
+    } else {
+      for (int v = 0; v < nvar; ++v) {
+        double projection = 0.0;
+        for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
+        const double delta = 0.5 * projection;
+        factor[v] = compat::fmin(factor[v],
+                                 barth_jespersen_factor(delta, to_max[v], to_min[v], roundoff[v]));
+      }
+    }
+  }
+  // Every factor lies in [0, 1] for finite input; the comparison (false for a NaN from a
+  // non-finite gradient) keeps phi in [0, 1] for any input.
+  for (int v = 0; v < nvar; ++v) phi[v] = factor[v] > 0.0 ? factor[v] : 0.0;
+}
+
+}  // namespace limiter_detail
+
 /// \brief phi(i, v) of `limiter` for every node i and primitive v from the primitives `w` and
 ///        their gradients `grad`. Per node: one pass over its ascending edge list for the bounds
 ///        (the node itself included), one for the factors of the increments to its edge
-///        midpoints. Deterministic, no atomics, no allocation.
+///        midpoints. Deterministic, no atomics, no allocation. compute_gradients_and_limiters()
+///        (gradients.hpp's operator and this limiter in one pass) gives the same bits.
 template <int Dim, class ExecSpace>
 void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
                       const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
@@ -204,45 +307,17 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
         });
     return;
   }
-  const bool wang = limiter.type == LimiterType::VenkatakrishnanWang;
-  const bool venkatakrishnan = wang || limiter.type == LimiterType::Venkatakrishnan;
-  // Venkatakrishnan-Wang: eps_v^2 = (eps' range_v)^2 from the grid-wide range of each
-  // primitive (Min/Max reductions are exact, so every backend gives the same bits).
-  struct Epsilon2 {
-    double v[nvar];
-  } wang_eps2{};
-  if (wang) {
-    for (int v = 0; v < nvar; ++v) {
-      double lo = 0.0, hi = 0.0;
-      Kokkos::parallel_reduce(
-          "kernels::limiter_wang_range", nodes,
-          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmin(m, w(i, v)); },
-          Kokkos::Min<double>(lo));
-      Kokkos::parallel_reduce(
-          "kernels::limiter_wang_range", nodes,
-          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmax(m, w(i, v)); },
-          Kokkos::Max<double>(hi));
-      const double e = limiter.wang_epsilon * (hi - lo);
-      wang_eps2.v[v] = e * e;
-    }
-  }
+  const limiter_detail::Settings<Dim> settings = limiter_detail::settings(limiter, w);
   const auto epsilon2 = limiter.epsilon2;
-  const double tau = limiter.barth_jespersen_roundoff;
   const auto coordinates = mesh.coordinates;
   const auto edge_nodes = mesh.edge_nodes;
   const auto node_edge_offsets = mesh.node_edge_offsets;
   const auto node_edges = mesh.node_edges;
   Kokkos::parallel_for(
-      wang              ? "kernels::limiter_venkatakrishnan_wang"
-      : venkatakrishnan ? "kernels::limiter_venkatakrishnan"
-                        : "kernels::limiter_barth_jespersen",
-      nodes, KOKKOS_LAMBDA(const Index i) {
-        double wi[nvar], to_max[nvar], to_min[nvar], factor[nvar];
-        for (int v = 0; v < nvar; ++v) wi[v] = w(i, v);
-        double w_max[nvar], w_min[nvar];
-        for (int v = 0; v < nvar; ++v) w_max[v] = w_min[v] = wi[v];
-        const Index begin = node_edge_offsets(i), end = node_edge_offsets(i + 1);
-        for (Index q = begin; q < end; ++q) {
+      limiter_detail::label(settings), nodes, KOKKOS_LAMBDA(const Index i) {
+        double wi[nvar], w_max[nvar], w_min[nvar], g[nvar][Dim], out[nvar];
+        for (int v = 0; v < nvar; ++v) wi[v] = w_max[v] = w_min[v] = w(i, v);
+        for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
           const Index e = node_edges(q);
           const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
           for (int v = 0; v < nvar; ++v) {
@@ -251,32 +326,85 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
           }
         }
         for (int v = 0; v < nvar; ++v) {
-          to_max[v] = w_max[v] - wi[v];
-          to_min[v] = w_min[v] - wi[v];
-          factor[v] = 1.0;
+          for (int k = 0; k < Dim; ++k) g[v][k] = grad(i, v, k);
         }
-        const double eps2_node = venkatakrishnan && !wang ? epsilon2(i) : 0.0;
-        double roundoff[nvar];
-        for (int v = 0; v < nvar; ++v) roundoff[v] = tau * (to_max[v] - to_min[v]);
-        for (Index q = begin; q < end; ++q) {
+        limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, edge_nodes,
+                                          node_edge_offsets, node_edges, i, wi, w_max, w_min, g,
+                                          out);
+        for (int v = 0; v < nvar; ++v) phi(i, v) = out[v];
+      });
+}
+
+/// \brief compute_gradients() and compute_limiters() in one pass over the nodes, with the same
+///        bits: per node, one pass over its edges gathers the neighbours' primitives for both
+///        the gradient sums and the limiter bounds, the gradient stays in registers for the
+///        limiter's pass over the edge midpoints, and W and the gradient are not read back.
+template <int Dim, class ExecSpace>
+void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
+                                    const Limiter<Dim, ExecSpace>& limiter,
+                                    const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                                    const ViewArgument<const double * [Dim + 2], ExecSpace>& w,
+                                    const ViewArgument<double * [Dim + 2][Dim], ExecSpace>& grad,
+                                    const ViewArgument<double * [Dim + 2], ExecSpace>& phi) {
+  constexpr int nvar = variable_count<Dim>;
+  if (limiter.type == LimiterType::None) {
+    compute_gradients(op, mesh, w, grad);
+    compute_limiters(limiter, mesh, w, grad, phi);
+    return;
+  }
+  if (op.node_count != mesh.node_count || limiter.node_count != mesh.node_count ||
+      static_cast<Index>(w.extent(0)) < mesh.node_count ||
+      static_cast<Index>(grad.extent(0)) < mesh.node_count ||
+      static_cast<Index>(phi.extent(0)) < mesh.node_count) {
+    throw std::invalid_argument(
+        "compute_gradients_and_limiters: operator, limiter, mesh and fields disagree in size");
+  }
+  const limiter_detail::Settings<Dim> settings = limiter_detail::settings(limiter, w);
+  const auto epsilon2 = limiter.epsilon2;
+  const auto c = op.edge_vectors;
+  const auto inverse_matrices = op.inverse_matrices;
+  const auto coordinates = mesh.coordinates;
+  const auto edge_nodes = mesh.edge_nodes;
+  const auto node_edge_offsets = mesh.node_edge_offsets;
+  const auto node_edges = mesh.node_edges;
+  Kokkos::parallel_for(
+      settings.wang              ? "kernels::gradients_limiter_venkatakrishnan_wang"
+      : settings.venkatakrishnan ? "kernels::gradients_limiter_venkatakrishnan"
+                                 : "kernels::gradients_limiter_barth_jespersen",
+      Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
+        double wi[nvar], w_max[nvar], w_min[nvar], r[nvar][Dim] = {}, g[nvar][Dim], out[nvar];
+        for (int v = 0; v < nvar; ++v) wi[v] = w_max[v] = w_min[v] = w(i, v);
+        for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
           const Index e = node_edges(q);
-          const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
-          double dx[Dim];
-          for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - coordinates(i, k);
+          const bool first = edge_nodes(e, 0) == i;
+          const Index j = first ? edge_nodes(e, 1) : edge_nodes(e, 0);
+          const double sign = first ? 1.0 : -1.0;
+          double ce[Dim];
+          for (int k = 0; k < Dim; ++k) ce[k] = sign * c(e, k);
           for (int v = 0; v < nvar; ++v) {
-            double projection = 0.0;
-            for (int k = 0; k < Dim; ++k) projection += grad(i, v, k) * dx[k];
-            const double delta = 0.5 * projection;
-            const double eps2 = wang ? wang_eps2.v[v] : eps2_node;
-            const double f = venkatakrishnan
-                                 ? venkatakrishnan_factor(delta, to_max[v], to_min[v], eps2)
-                                 : barth_jespersen_factor(delta, to_max[v], to_min[v], roundoff[v]);
-            factor[v] = compat::fmin(factor[v], f);
+            const double wj = w(j, v);
+            const double df = wj - wi[v];
+            for (int k = 0; k < Dim; ++k) r[v][k] += df * ce[k];
+            w_max[v] = compat::fmax(w_max[v], wj);
+            w_min[v] = compat::fmin(w_min[v], wj);
           }
         }
-        // Every factor lies in [0, 1] for finite input; the comparison (false for a NaN from a
-        // non-finite gradient) keeps phi in [0, 1] for any input.
-        for (int v = 0; v < nvar; ++v) phi(i, v) = factor[v] > 0.0 ? factor[v] : 0.0;
+        double b_inverse[Dim][Dim];
+        for (int k = 0; k < Dim; ++k) {
+          for (int l = 0; l < Dim; ++l) b_inverse[k][l] = inverse_matrices(i, k, l);
+        }
+        for (int v = 0; v < nvar; ++v) {
+          for (int k = 0; k < Dim; ++k) {
+            double sum = 0.0;
+            for (int l = 0; l < Dim; ++l) sum += b_inverse[k][l] * r[v][l];
+            g[v][k] = sum;
+            grad(i, v, k) = sum;
+          }
+        }
+        limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, edge_nodes,
+                                          node_edge_offsets, node_edges, i, wi, w_max, w_min, g,
+                                          out);
+        for (int v = 0; v < nvar; ++v) phi(i, v) = out[v];
       });
 }
 
