@@ -253,7 +253,9 @@ class FlowSolver {
     for (int s = 0; s < 3; ++s) {
       if (s > 0) {
         if (hooks.before_stage) hooks.before_stage(s);
-        evaluate_residual(cfl);
+        // The later stages use the step's dt, not local steps: no wave speeds needed (the
+        // local steps stay those of the step's start state).
+        evaluate_residual(cfl, !(dt > 0.0));
       }
       if (hooks.stage_loads) hooks.stage_loads(s);
       kernels::update_stage(m_mesh, m_work, stages[s][0], stages[s][1], stages[s][2], dt);

@@ -38,12 +38,12 @@ void compute_primitives(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count
 
 /// \brief Flux through every edge's dual face with the scheme `flux` and the edge states of
 ///        `states` (kernels::MusclEdgeStates::reconstruct, first or second order) through the face
-///        moving with the mesh's edge_face_speeds (ALE), and the edge's wave speed |u.n - x_t.n| +
-///        c|n| for the time step.
+///        moving with the mesh's edge_face_speeds (ALE), and (when `wave_speeds`) the edge's wave
+///        speed |u.n - x_t.n| + c|n| for the time step.
 template <int Dim, class ExecSpace, class Flux, class EdgeStates>
 void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                          const FlowWorkspace<Dim, ExecSpace>& w, const Flux& flux,
-                         const EdgeStates& states, const IdealGas& gas) {
+                         const EdgeStates& states, const IdealGas& gas, bool wave_speeds = true) {
   const auto edge_nodes = mesh.edge_nodes;
   const auto normals = mesh.edge_normals;
   const auto prim = w.primitive;
@@ -70,17 +70,21 @@ void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
         store(edge_flux, e, flux(left, right, n, gas, face_speed));
         // Wave speed from the node states (not the reconstructed ones): the time step must not
         // depend on the limiter.
-        const double vn = 0.5 * (normal_velocity(wi, n) + normal_velocity(wj, n)) - face_speed;
-        const double c = 0.5 * (gas.sound_speed(wi.rho, wi.p) + gas.sound_speed(wj.rho, wj.p));
-        wave_speed(e) = compat::abs(vn) + c * compat::sqrt(area2);
+        if (wave_speeds) {
+          const double vn = 0.5 * (normal_velocity(wi, n) + normal_velocity(wj, n)) - face_speed;
+          const double c = 0.5 * (gas.sound_speed(wi.rho, wi.p) + gas.sound_speed(wj.rho, wj.p));
+          wave_speed(e) = compat::abs(vn) + c * compat::sqrt(area2);
+        }
       });
 }
 
-/// \brief Outward flux through every boundary entry of each patch, by its condition.
+/// \brief Outward flux through every boundary entry of each patch, by its condition, and (when
+///        `wave_speeds`) its wave speed.
 template <int Dim, class ExecSpace>
 void compute_boundary_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                              const FlowWorkspace<Dim, ExecSpace>& w,
-                             const std::vector<PatchCondition<Dim>>& patches, const IdealGas& gas) {
+                             const std::vector<PatchCondition<Dim>>& patches, const IdealGas& gas,
+                             bool wave_speeds = true) {
   const auto nodes = mesh.boundary_nodes;
   const auto normals = mesh.boundary_normals;
   const auto prim = w.primitive;
@@ -100,14 +104,17 @@ void compute_boundary_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           }
           const Primitive<Dim> wi = load_primitive<Dim>(prim, nodes(b));
           store(boundary_flux_view, b, boundary_flux(bc, wi, n, gas, face_speeds(b)));
-          wave_speed(b) = compat::abs(normal_velocity(wi, n) - face_speeds(b)) +
-                          gas.sound_speed(wi.rho, wi.p) * compat::sqrt(area2);
+          if (wave_speeds) {
+            wave_speed(b) = compat::abs(normal_velocity(wi, n) - face_speeds(b)) +
+                            gas.sound_speed(wi.rho, wi.p) * compat::sqrt(area2);
+          }
         });
   }
 }
 
 /// \brief R_i = sum of the outgoing fluxes of node i's edges and boundary entries, and (when
-///        `update_time_step`) its local time step dt_i = cfl V_i / sum of wave speeds.
+///        `update_time_step`; the wave speeds are then read, else not) its local time step
+///        dt_i = cfl V_i / sum of wave speeds.
 template <int Dim, class ExecSpace>
 void gather_residual(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                      const FlowWorkspace<Dim, ExecSpace>& w, double cfl,
@@ -134,12 +141,12 @@ void gather_residual(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           const Index e = node_edges(p);
           const double sign = edge_nodes(e, 0) == i ? 1.0 : -1.0;
           for (int v = 0; v < nvar; ++v) r[v] += sign * edge_flux(e, v);
-          speed += edge_speed(e);
+          if (update_time_step) speed += edge_speed(e);
         }
         for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
           const Index b = node_boundary_entries(p);
           for (int v = 0; v < nvar; ++v) r[v] += boundary_flux_view(b, v);
-          speed += boundary_speed(b);
+          if (update_time_step) speed += boundary_speed(b);
         }
         for (int v = 0; v < nvar; ++v) residual(i, v) = r[v];
         if (update_time_step) time_step(i) = cfl * volumes(i) / speed;
