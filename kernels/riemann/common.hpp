@@ -51,22 +51,18 @@ struct RoeAverage {
 ///   c~^2 = w_L c_L^2 + w_R c_R^2 + (gamma - 1)/2 w_L w_R |u_R - u_L|^2
 /// (equal to (gamma - 1)(H~ - |u~|^2 / 2) in exact arithmetic) rather than from that
 /// difference: it is a sum of positive terms, so c~ > 0 for every valid pair, also at Mach 20
-/// where H~ - |u~|^2 / 2 cancels badly, and near vacuum. One division serves all three
-/// quotients: with q = 1 / ((s_L + s_R) s_L s_R), s = sqrt(rho), the weight 1 / (s_L + s_R) is
-/// s_L s_R q and w_L p_L / rho_L + w_R p_R / rho_R = (p_L s_R + p_R s_L) q.
+/// where H~ - |u~|^2 / 2 cancels badly, and near vacuum.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION RoeAverage<Dim> roe_average(const Primitive<Dim>& left,
                                                    const Primitive<Dim>& right,
                                                    const IdealGas& gas) {
   const double sl = compat::sqrt(left.rho);
   const double sr = compat::sqrt(right.rho);
-  const double product = sl * sr;
-  const double q = 1.0 / ((sl + sr) * product);
-  const double inverse = product * q;
+  const double inverse = 1.0 / (sl + sr);
   RoeAverage<Dim> a;
   a.weight_l = sl * inverse;
   a.weight_r = sr * inverse;
-  a.rho = product;
+  a.rho = sl * sr;
   double jump2 = 0.0;
   double u2 = 0.0;
   for (int k = 0; k < Dim; ++k) {
@@ -76,8 +72,9 @@ KOKKOS_INLINE_FUNCTION RoeAverage<Dim> roe_average(const Primitive<Dim>& left,
     u2 += a.u[k] * a.u[k];
   }
   const double gm1 = gas.gamma - 1.0;
-  const double c2 =
-      gas.gamma * (left.p * sr + right.p * sl) * q + 0.5 * gm1 * a.weight_l * a.weight_r * jump2;
+  const double c2 = a.weight_l * gas.gamma * left.p / left.rho +
+                    a.weight_r * gas.gamma * right.p / right.rho +
+                    0.5 * gm1 * a.weight_l * a.weight_r * jump2;
   a.c = compat::sqrt(c2);
   a.H = c2 / gm1 + 0.5 * u2;
   return a;

@@ -93,9 +93,8 @@ struct RoeFlux {
 
     // mu_k alpha_k of the acoustic waves, alpha = (dp -+ rho~ c~ du_n) / (2 c~^2).
     const double dp = right.p - left.p;
-    const double half_inverse_c2 = 0.5 / c2;
-    const double a1 = mu[0] * (dp - roe.rho * c * dun) * half_inverse_c2;
-    const double a3 = mu[1] * (dp + roe.rho * c * dun) * half_inverse_c2;
+    const double a1 = mu[0] * (dp - roe.rho * c * dun) / (2.0 * c2);
+    const double a3 = mu[1] * (dp + roe.rho * c * dun) / (2.0 * c2);
 
     Conservative<Dim> f =
         from_left ? euler_flux(left, n, gas, face_speed) : euler_flux(right, n, gas, face_speed);
