@@ -45,24 +45,28 @@ double stream_triad_bandwidth(Index n, int repeats) {
 }
 
 /// Bytes one node-stage streams, per kernel, assuming each array element is moved once per
-/// kernel (perfect reuse of node data within a kernel): a lower bound on the traffic.
+/// kernel (perfect reuse of node data within a kernel): a lower bound on the traffic. Wave
+/// speeds and local time steps are computed only at the first of the three SSP-RK3 stages (the
+/// later stages use the step's dt), so their arrays count a third per stage.
 template <int Dim>
 double bytes_per_node_stage(double edges_per_node, double boundary_per_node) {
   constexpr double nv = Dim + 2, d = 8.0, idx = 4.0;
+  constexpr double t = 1.0 / 3.0;  // share of the stages with wave speeds and time steps
   const double e = edges_per_node, b = boundary_per_node;
   double bytes = 0.0;
-  bytes += 2 * nv * d;                                  // primitives: read U, write W
-  bytes += nv * d + nv * Dim * d + Dim * Dim * d        // gradients: W, write grad, B^-1,
-           + 2 * e * (idx + Dim * d) + idx;             //   node edges, edge vectors, offsets
-  bytes += nv * d + nv * Dim * d + nv * d + d           // limiter: W, grad, write phi, eps^2,
-           + 2 * e * idx + idx + Dim * d;               //   node edges, offsets, coordinates
-  bytes += e * (2 * idx + Dim * d + nv * d + d + idx);  // edge fluxes: nodes, normal, write F,
-                                                        //   wave speed, fallback flag
-  bytes += Dim * d + nv * d + nv * Dim * d + nv * d;    //   node x, W, grad, phi (once)
-  bytes += b * (idx + Dim * d + nv * d + d);            // boundary fluxes
-  bytes += 2 * e * (idx + nv * d + d) + 2 * idx         // gather: edge list, fluxes, speeds,
-           + nv * d + 2 * d + b * (idx + nv * d + d);   //   write R, volume, dt; boundary
-  bytes += 3 * nv * d + nv * d + 2 * d;                 // update: U0, U, R (read), U (write), V, dt
+  bytes += 2 * nv * d;                                      // primitives: read U, write W
+  bytes += nv * d + nv * Dim * d + Dim * Dim * d            // gradients + limiter (one pass): W,
+           + 2 * e * (idx + Dim * d) + idx                  //   write grad, B^-1, node edges, edge
+           + nv * d + d + Dim * d;                          //   vectors, offsets; write phi, eps^2,
+                                                            //   coordinates
+  bytes += e * (2 * idx + Dim * d + nv * d + t * d + idx);  // edge fluxes: nodes, normal, write F,
+                                                            //   wave speed, fallback flag
+  bytes += Dim * d + nv * d + nv * Dim * d + nv * d;        //   node x, W, grad, phi (once)
+  bytes += b * (idx + Dim * d + nv * d + t * d);            // boundary fluxes
+  bytes += 2 * e * (idx + nv * d + t * d) + 2 * idx         // gather: edge list, fluxes, speeds,
+           + nv * d + t * 2 * d                             //   write R, volume and dt;
+           + b * (idx + nv * d + t * d);                    //   boundary
+  bytes += 3 * nv * d + nv * d + 2 * d;  // update: U0, U, R (read), U (write), V, dt
   return bytes;
 }
 
