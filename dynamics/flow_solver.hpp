@@ -141,14 +141,15 @@ class FlowSolver {
   void evaluate_residual(double cfl, bool update_time_step = true) {
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     if (m_second_order) {
-      kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
-      if (!m_limiter_frozen) {
-        kernels::compute_limiters(m_limiter, m_mesh, m_work.primitive, m_work.gradients,
-                                  m_work.limiter);
+      if (m_limiter_frozen) {
+        kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
+      } else {
+        kernels::compute_gradients_and_limiters(m_gradient, m_limiter, m_mesh, m_work.primitive,
+                                                m_work.gradients, m_work.limiter);
       }
     }
-    kernels::compute_edge_fluxes(m_mesh, m_work, m_flux, m_states, m_gas);
-    kernels::compute_boundary_fluxes(m_mesh, m_work, m_patches, m_gas);
+    kernels::compute_edge_fluxes(m_mesh, m_work, m_flux, m_states, m_gas, update_time_step);
+    kernels::compute_boundary_fluxes(m_mesh, m_work, m_patches, m_gas, update_time_step);
     kernels::gather_residual(m_mesh, m_work, cfl, update_time_step);
     if (m_blanking.extent(0) > 0) {
       // Classical Chimera: hole and fringe nodes are not computed (their residual is zero, so
@@ -254,7 +255,9 @@ class FlowSolver {
     for (int s = 0; s < 3; ++s) {
       if (s > 0) {
         if (hooks.before_stage) hooks.before_stage(s);
-        evaluate_residual(cfl);
+        // The later stages use the step's dt, not local steps: no wave speeds needed (the
+        // local steps stay those of the step's start state).
+        evaluate_residual(cfl, !(dt > 0.0));
       }
       if (hooks.stage_loads) hooks.stage_loads(s);
       kernels::update_stage(m_mesh, m_work, stages[s][0], stages[s][1], stages[s][2], dt);
