@@ -182,28 +182,22 @@ ForcedOscillationRun analyse_forced_run(const HistoryTable& history, const Force
     }
   };
 
-  // The aerodynamic angle-of-attack change, prescribed or measured.
-  if (motion.kind == ForcedMotion::Kind::Pitch) {
+  // The aerodynamic angle-of-attack change (yaw: the yaw angle), prescribed or measured: pitch
+  // from alpha_deg, yaw from theta_deg (psi = -theta).
+  if (motion.kind != ForcedMotion::Kind::Plunge) {
+    const bool yaw = motion.kind == ForcedMotion::Kind::Yaw;
+    const char* column = yaw ? "theta_deg" : "alpha_deg";
     if (motion.amplitude_deg > 0.0) {
       run.reference = "prescribed";
       run.dalpha = {0.0, -motion.amplitude_deg * kDegree};
-    } else if (history.has("alpha_deg")) {
-      run.reference = "alpha_deg";
-      run.dalpha = phasor(analyse(history.column("alpha_deg"), "alpha_deg")) * kDegree;
+    } else if (history.has(column)) {
+      run.reference = column;
+      run.dalpha = (yaw ? -1.0 : 1.0) * phasor(analyse(history.column(column), column)) * kDegree;
     } else {
-      throw std::runtime_error(fmt::format(
-          "{}: no pitch amplitude given and no alpha_deg column to measure it from", source));
-    }
-  } else if (motion.kind == ForcedMotion::Kind::Yaw) {
-    if (motion.amplitude_deg > 0.0) {
-      run.reference = "prescribed";
-      run.dalpha = {0.0, -motion.amplitude_deg * kDegree};
-    } else if (history.has("theta_deg")) {
-      run.reference = "theta_deg";  // psi = -theta
-      run.dalpha = -phasor(analyse(history.column("theta_deg"), "theta_deg")) * kDegree;
-    } else {
-      throw std::runtime_error(fmt::format(
-          "{}: no yaw amplitude given and no theta_deg column to measure it from", source));
+      throw std::runtime_error(
+          fmt::format("{}: no {} amplitude given and no {} column to measure "
+                      "it from",
+                      source, yaw ? "yaw" : "pitch", column));
     }
   } else {
     const double induced = motion.omega / motion.speed;  // dalpha = -hdot / V

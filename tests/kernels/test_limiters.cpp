@@ -2,7 +2,7 @@
 // keeps the midpoint states of a step within the neighbourhood bounds; Venkatakrishnan tends to
 // 1 for smooth fields as K grows; phi stays in [0, 1]; linear fields are reconstructed exactly;
 // the positivity fallback returns edges to first order and is counted; every backend gives the
-// same bits.
+// same bits, and so does the fused gradient + limiter pass.
 #include "kernels/execution_spaces.hpp"
 #include "kernels/gradients.hpp"
 #include "kernels/limiters.hpp"
@@ -408,6 +408,41 @@ TEST_CASE("limiter values lie in [0, 1] for every limiter and field", "[unit]") 
       }
     }
   }
+}
+
+/// compute_gradients_and_limiters() against compute_gradients() then compute_limiters(): the
+/// fused pass must give the same bits, gradients and limiter values alike.
+template <int Dim>
+void check_fused_pass(const DeviceMesh<Dim>& m, const PrimitiveView<Dim>& w) {
+  for (GradientMethod method :
+       {GradientMethod::CorrectedGreenGauss, GradientMethod::PlainGreenGauss,
+        GradientMethod::WeightedLeastSquares}) {
+    const auto op = make_gradient_operator(m, method);
+    for (LimiterType type : {LimiterType::None, LimiterType::BarthJespersen,
+                             LimiterType::Venkatakrishnan, LimiterType::VenkatakrishnanWang}) {
+      INFO(Dim << "-D, " << to_string(method) << " " << to_string(type));
+      const auto limiter = make_limiter(m, type, LimiterOptions{});
+      GradientField<Dim, Space> grad_apart("test::grad_apart", m.node_count);
+      GradientField<Dim, Space> grad_fused("test::grad_fused", m.node_count);
+      LimiterField<Dim, Space> phi_apart("test::phi_apart", m.node_count);
+      LimiterField<Dim, Space> phi_fused("test::phi_fused", m.node_count);
+      compute_gradients(op, m, w, grad_apart);
+      compute_limiters(limiter, m, w, grad_apart, phi_apart);
+      compute_gradients_and_limiters(op, limiter, m, w, grad_fused, phi_fused);
+      const auto ga = to_host(grad_apart), gf = to_host(grad_fused);
+      const auto pa = to_host(phi_apart), pf = to_host(phi_fused);
+      CHECK(std::memcmp(ga.data(), gf.data(), ga.span() * sizeof(double)) == 0);
+      CHECK(std::memcmp(pa.data(), pf.data(), pa.span() * sizeof(double)) == 0);
+    }
+  }
+}
+
+TEST_CASE("gradients and limiter in one pass give the bits of the two passes", "[unit]") {
+  const auto m2 = device_mesh<2>(prepared_mesh("rectangle(nx=10,ny=10,type=mixed)", 0.3));
+  check_fused_pass<2>(m2, sample(m2, StepField<2>()));
+  check_fused_pass<2>(m2, sample(m2, SineField<2>()));
+  const auto m3 = device_mesh<3>(prepared_mesh("box(type=mixed,nx=4,ny=4,nz=4)", 0.3));
+  check_fused_pass<3>(m3, sample(m3, StepField<3>()));
 }
 
 TEST_CASE("limiter factors: published formulas, limits and names", "[unit]") {
