@@ -82,7 +82,8 @@ constexpr std::array kLimiters{
     Choice<NumericsSettings::Limiter>{"venkatakrishnan",
                                       NumericsSettings::Limiter::Venkatakrishnan},
     Choice<NumericsSettings::Limiter>{"venkatakrishnan_wang",
-                                      NumericsSettings::Limiter::VenkatakrishnanWang}};
+                                      NumericsSettings::Limiter::VenkatakrishnanWang},
+    Choice<NumericsSettings::Limiter>{"van_albada", NumericsSettings::Limiter::VanAlbada}};
 constexpr std::array kWallPressures{
     Choice<NumericsSettings::WallPressure>{"interior", NumericsSettings::WallPressure::Interior},
     Choice<NumericsSettings::WallPressure>{"reflection",
@@ -93,6 +94,9 @@ constexpr std::array kTimeModes{
 constexpr std::array kSteadySchemes{
     Choice<TimeSettings::SteadyScheme>{"multistage", TimeSettings::SteadyScheme::Multistage},
     Choice<TimeSettings::SteadyScheme>{"implicit", TimeSettings::SteadyScheme::Implicit}};
+constexpr std::array kRelaxations{
+    Choice<TimeSettings::Relaxation>{"per_node", TimeSettings::Relaxation::PerNode},
+    Choice<TimeSettings::Relaxation>{"uniform", TimeSettings::Relaxation::Uniform}};
 constexpr std::array kUnsteadySchemes{
     Choice<TimeSettings::UnsteadyScheme>{"rk3", TimeSettings::UnsteadyScheme::Rk3},
     Choice<TimeSettings::UnsteadyScheme>{"dual_time", TimeSettings::UnsteadyScheme::DualTime}};
@@ -191,7 +195,7 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 22> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 23> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
@@ -206,6 +210,7 @@ constexpr std::array<std::string_view, 22> kTimeKeys{"mode",
                                                      "krylov_iterations",
                                                      "krylov_tolerance",
                                                      "max_relative_change",
+                                                     "relaxation",
                                                      "unsteady_scheme",
                                                      "time_step",
                                                      "inner_iterations",
@@ -932,6 +937,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "krylov_iterations", time.krylov_iterations, IntRange{0, 200});
   read(s, "krylov_tolerance", time.krylov_tolerance, Range{0.0, true, 1.0, true});
   read(s, "max_relative_change", time.max_relative_change, Range{0.0, true, 1.0, false});
+  read(s, "relaxation", time.relaxation, kRelaxations);
   read(s, "cfl", time.cfl, kPositive);
   read(s, "cfl_start", time.cfl_start, kNonNegative);
   read(s, "cfl_ramp_steps", time.cfl_ramp_steps, IntRange{0});
@@ -1548,6 +1554,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.integer("krylov_iterations", c.time.krylov_iterations);
   out.number("krylov_tolerance", c.time.krylov_tolerance);
   out.number("max_relative_change", c.time.max_relative_change);
+  out.line("relaxation", name_of(kRelaxations, c.time.relaxation));
   out.number("cfl", c.time.cfl);
   out.number("cfl_start", c.time.cfl_start);
   out.integer("cfl_ramp_steps", c.time.cfl_ramp_steps);

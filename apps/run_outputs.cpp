@@ -39,6 +39,7 @@ void HistoryWriter::write(const dynamics::StepRecord& r) {
     header += ",res_E,res_rho_rel";
     for (int k = 0; k < dim; ++k) header += std::string(",") + momentum_names[k] + "_rel";
     header += ",res_E_rel,first_order_edges,relaxed_nodes";
+    if (r.newton_krylov) header += ",linear_iterations,linear_drop,relaxation";
     if (r.dual_time) header += ",inner_iterations,inner_residual_drop";
     if (r.has_body) {
       header += ",held,alpha_deg,x,y,z,u,v,w,phi_deg,theta_deg,psi_deg,p,q,r";
@@ -56,6 +57,9 @@ void HistoryWriter::write(const dynamics::StepRecord& r) {
   for (double x : r.residual) row += fmt::format(",{:.17g}", x);
   for (double x : r.residual_relative) row += fmt::format(",{:.17g}", x);
   row += fmt::format(",{},{}", r.first_order_edges, r.relaxed_nodes);
+  if (r.newton_krylov) {
+    row += fmt::format(",{},{:.6g},{:.6g}", r.linear_iterations, r.linear_drop, r.relaxation);
+  }
   if (r.dual_time) row += fmt::format(",{},{:.6g}", r.inner_iterations, r.inner_residual_drop);
   if (r.has_body) {
     row += fmt::format(",{},{:.17g}", r.held ? 1 : 0, r.alpha_deg);

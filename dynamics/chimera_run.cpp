@@ -240,7 +240,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         merge_residuals();
         implicit_blocks(false);
         for (std::size_t g = 0; g < grids; ++g) {
-          parts[g].relaxed_nodes = flow.grid(g).solve_implicit();
+          parts[g].relaxed_nodes = flow.grid(g).solve_implicit().relaxed_nodes;
           report.relaxed_nodes += parts[g].relaxed_nodes;
           report.first_order_edges += parts[g].first_order_edges;
         }
@@ -333,7 +333,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
           implicit_blocks(true);
           for (std::size_t g = 0; g < grids; ++g) {
             InnerReport& inner = parts[g];
-            inner.relaxed_nodes = flow.grid(g).solve_implicit();
+            inner.relaxed_nodes = flow.grid(g).solve_implicit().relaxed_nodes;
             report.relaxed_nodes += inner.relaxed_nodes;
             const double n = static_cast<double>(flow.grid(g).node_count());
             for (int v = 0; v < Dim + 2; ++v) total[v] += n * inner.residual[v] * inner.residual[v];

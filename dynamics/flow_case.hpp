@@ -88,7 +88,7 @@ struct BoundarySettings {
 struct NumericsSettings {
   enum class Flux { Roe, Hllc, AusmPlusUp };
   enum class Gradient { GreenGauss, GreenGaussPlain, LeastSquares };
-  enum class Limiter { None, BarthJespersen, Venkatakrishnan, VenkatakrishnanWang };
+  enum class Limiter { None, BarthJespersen, Venkatakrishnan, VenkatakrishnanWang, VanAlbada };
   enum class WallPressure { Interior, Reflection };
   Flux flux = Flux::Roe;
   double entropy_fix = 0.1;  ///< Roe: Harten entropy-fix fraction of the spectral radius
@@ -97,6 +97,7 @@ struct NumericsSettings {
   int order = 2;  ///< 1 or 2 (MUSCL)
   Gradient gradient = Gradient::GreenGauss;
   Limiter limiter = Limiter::Venkatakrishnan;
+  /// Venkatakrishnan's K in eps^2 = (K L)^3; also van Albada's eps^2 (the same form).
   double venkatakrishnan_k = 5.0;
   /// Venkatakrishnan length L in eps^2 = (K L)^3: 0 = each node's dual-cell size (the original
   /// definition), > 0 = that length everywhere (SU2's reference-length form).
@@ -129,6 +130,12 @@ struct TimeSettings {
   SteadyScheme steady_scheme = SteadyScheme::Multistage;
   int implicit_sweeps = 2;           ///< symmetric Gauss-Seidel sweeps per implicit step
   double max_relative_change = 0.5;  ///< implicit step: |d rho|/rho, |d p|/p bound per node
+  /// How an implicit correction that breaks max_relative_change is scaled: PerNode halves it
+  /// at each such node only; Uniform scales the whole correction by the smallest of those
+  /// factors, which keeps the Newton direction (a damped Newton step; with cfl_adapt the
+  /// factor also sets the next CFL number, see cfl_adapt).
+  enum class Relaxation { PerNode, Uniform };
+  Relaxation relaxation = Relaxation::PerNode;
   /// Steady implicit step: 0 = defect correction (the symmetric Gauss-Seidel sweeps on the
   /// first-order Jacobian give the update); N > 0 = Newton-Krylov, at most N (F)GMRES
   /// iterations on the Jacobian of the case's own residual (matrix-free finite differences),
@@ -144,6 +151,12 @@ struct TimeSettings {
   /// r_ref the first step's, taken again at the switch to second order). With Newton-Krylov
   /// steps also bounded as SU2's CFL_ADAPT does: a step whose linear residual fell by less than
   /// half bounds the next CFL numbers by half its own, a bound that then grows 10 % per step.
+  /// With relaxation Uniform the CFL number follows the update instead (pseudo-transient
+  /// continuation with a physicality check, as SU2's CFL_ADAPT with its under-relaxation
+  /// factor; Ceze & Fidkowski, Int. J. Numer. Meth. Eng. 102, 2015): from cfl_start, times
+  /// 1.5 after a full step (factor 1) whose linear solve halved its residual, times 0.1 after a
+  /// factor below 0.1, times 0.5 after a linear solve that did not halve it, kept otherwise;
+  /// within [cfl_start, cfl].
   bool cfl_adapt = false;
   double end_time = 0.0;  ///< unsteady: physical end time
   int max_steps = 10000;

@@ -63,6 +63,10 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   int step = 0;
   double ser_reference = 0.0, ser_previous = 0.0;  // time.cfl_adapt: residuals r_ref, r_{n-1}
   double cfl_bound = 0.0;  // time.cfl_adapt with Newton-Krylov: from stagnated linear solves
+  // time.cfl_adapt with time.relaxation uniform: the CFL number the last update asks for.
+  const bool continuation =
+      c.time.cfl_adapt && c.time.relaxation == TimeSettings::Relaxation::Uniform && !unsteady;
+  double cfl_next = 0.0;
   // Residual evaluations per step: three stages, or one for the implicit step.
   const int stages =
       !unsteady && c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit ? 1 : 3;
@@ -88,7 +92,11 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       if (c.time.cfl_start > 0.0 && c.time.cfl_ramp_steps > 0 && step <= c.time.cfl_ramp_steps) {
         cfl = c.time.cfl_start + (c.time.cfl - c.time.cfl_start) * step / c.time.cfl_ramp_steps;
       }
-      if (c.time.cfl_adapt && !unsteady) {
+      if (continuation) {
+        cfl = cfl_next > 0.0
+                  ? cfl_next
+                  : std::min(c.time.cfl_start > 0.0 ? c.time.cfl_start : c.time.cfl, c.time.cfl);
+      } else if (c.time.cfl_adapt && !unsteady) {
         // Switched evolution relaxation; the residual of the previous step sets this step's CFL.
         if (step == c.numerics.first_order_steps + 1 && step > 1) ser_reference = 0.0;
         const double low =
@@ -212,7 +220,21 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         ser_previous = report.residual[0];
         if (!(ser_reference > 0.0)) ser_reference = ser_previous;
       }
-      if (c.time.cfl_adapt && c.time.krylov_iterations > 0 && report.linear_iterations > 0) {
+      if (continuation) {
+        // Pseudo-transient continuation with a physicality check (TimeSettings::cfl_adapt).
+        const double low =
+            std::min(c.time.cfl_start > 0.0 ? c.time.cfl_start : c.time.cfl, c.time.cfl);
+        const bool linear_stalled = report.linear_iterations > 0 && report.linear_drop > 0.5;
+        double factor = 1.0;
+        if (report.relaxation < 0.1) {
+          factor = 0.1;
+        } else if (linear_stalled) {
+          factor = 0.5;
+        } else if (report.relaxation >= 1.0) {
+          factor = 1.5;
+        }
+        cfl_next = std::clamp(cfl * factor, low, c.time.cfl);
+      } else if (c.time.cfl_adapt && c.time.krylov_iterations > 0 && report.linear_iterations > 0) {
         // Halved below this step's CFL when the linear residual fell by less than half, then
         // let grow by 10 % per step.
         if (report.linear_drop > 0.5) {
@@ -224,6 +246,10 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       }
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
+      record.newton_krylov = !unsteady && implicit && c.time.krylov_iterations > 0;
+      record.linear_iterations = report.linear_iterations;
+      record.linear_drop = report.linear_drop;
+      record.relaxation = report.relaxation;
       record.dual_time = dual;
       record.inner_iterations = inner_count;
       record.inner_residual_drop = inner_drop;

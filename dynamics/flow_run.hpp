@@ -39,6 +39,11 @@ struct StepRecord {
   Coefficients coefficients;
   mesh::Index first_order_edges = 0;  ///< positivity safeguard: edges set to first order
   mesh::Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
+  // Steady Newton-Krylov steps (history columns linear_iterations, linear_drop, relaxation).
+  bool newton_krylov = false;
+  int linear_iterations = 0;  ///< FGMRES iterations of the step
+  double linear_drop = 0.0;   ///< final linear residual / initial one
+  double relaxation = 1.0;    ///< time.relaxation uniform: the factor of the update (else 1)
   // Dual time stepping (history columns inner_iterations, inner_residual_drop).
   bool dual_time = false;
   int inner_iterations = 0;

@@ -46,6 +46,7 @@ struct StepReport {
   kernels::Wrench loads;
   Index first_order_edges = 0;  ///< edges the positivity safeguard set to first order (last stage)
   Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
+  double relaxation = 1.0;      ///< implicit step, time.relaxation uniform: the update's factor
   int linear_iterations = 0;    ///< Newton-Krylov step: GMRES iterations taken
   double linear_drop = 0.0;     ///< Newton-Krylov step: linear residual / initial one
 };
@@ -105,7 +106,10 @@ class FlowSolver {
             m_mesh,
             m_second_order ? kernels::ReconstructionOrder::Second
                            : kernels::ReconstructionOrder::First,
-            m_work.gradients, m_work.limiter, m_work.first_order_edges)),
+            m_work.gradients, m_work.limiter, m_work.first_order_edges,
+            m_limiter.type == kernels::LimiterType::VanAlbada
+                ? Kokkos::View<const double*, typename ExecSpace::memory_space>(m_limiter.epsilon2)
+                : Kokkos::View<const double*, typename ExecSpace::memory_space>())),
         m_gas{flow_case.gas.gamma},
         m_freestream(freestream_state<Dim>(flow_case)),
         m_node_sum("flow::node_sum", m_mesh.node_count),
@@ -398,7 +402,9 @@ class FlowSolver {
   /// \brief The second half of step_implicit(): blocks, sweeps, relaxed update, loads.
   void implicit_update(StepReport& report) {
     prepare_implicit_blocks(false, true);
-    report.relaxed_nodes = solve_implicit();
+    const kernels::CorrectionReport correction = solve_implicit();
+    report.relaxed_nodes = correction.relaxed_nodes;
+    report.relaxation = correction.factor;
     report.loads = loads();
   }
 
@@ -424,14 +430,14 @@ class FlowSolver {
   /// \brief The uninverted blocks (after prepare_implicit_blocks(..., false)).
   const auto& implicit_blocks() const { return m_implicit.diagonal; }
 
-  /// \brief Sweeps, relaxed update, check, primitives; returns the relaxed nodes.
-  Index solve_implicit() {
+  /// \brief Sweeps, relaxed update, check, primitives; returns what the relaxation did.
+  kernels::CorrectionReport solve_implicit() {
     kernels::implicit_solve(m_mesh, m_work, m_implicit, m_work.residual, m_flux, m_gas);
-    const Index relaxed =
+    const kernels::CorrectionReport correction =
         kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);
     check_state();
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
-    return relaxed;
+    return correction;
   }
 
   /// \brief Starts a BDF2 physical step of size dt (BDF1 on the first): U^{n-1} <- U^n <- U.
@@ -515,7 +521,7 @@ class FlowSolver {
     // iteration; forming them costs five flux evaluations per edge slot, the rest one), or
     // formed at every inner iteration (time.inner_jacobian: updated).
     prepare_implicit_blocks(true, true);
-    report.relaxed_nodes = solve_implicit();
+    report.relaxed_nodes = solve_implicit().relaxed_nodes;
   }
 
   /// \brief Accepts the iterate as U^{n+1}; the time advances by the step.
@@ -667,6 +673,8 @@ class FlowSolver {
         return kernels::LimiterType::Venkatakrishnan;
       case NumericsSettings::Limiter::VenkatakrishnanWang:
         return kernels::LimiterType::VenkatakrishnanWang;
+      case NumericsSettings::Limiter::VanAlbada:
+        return kernels::LimiterType::VanAlbada;
     }
     return kernels::LimiterType::None;
   }
@@ -742,8 +750,10 @@ class FlowSolver {
   void finish_newton_krylov(StepReport& report, bool update) {
     Kokkos::deep_copy(m_work.residual, m_krylov_r0);
     if (update) {
-      report.relaxed_nodes =
+      const kernels::CorrectionReport correction =
           kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);
+      report.relaxed_nodes = correction.relaxed_nodes;
+      report.relaxation = correction.factor;
       check_state();
     }
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
@@ -754,6 +764,7 @@ class FlowSolver {
     kernels::ImplicitOptions o;
     o.sweeps = c.time.implicit_sweeps;
     o.max_relative_change = c.time.max_relative_change;
+    o.uniform_relaxation = c.time.relaxation == TimeSettings::Relaxation::Uniform;
     // Extrapolating Chimera interfaces merge the interface nodes' blocks before inversion.
     for (const auto& [name, b] : c.boundaries) {
       o.keep_blocks = o.keep_blocks || b.kind == BoundarySettings::Kind::ChimeraExtrapolation;

@@ -85,7 +85,8 @@ bool CoefficientWindow::settled(const Coefficients& latest) {
   return variation < m_time.coefficient_tolerance;
 }
 
-StoppingRule::StoppingRule(const FlowCase& c) : m_time(c.time), m_window(c.time) {
+StoppingRule::StoppingRule(const FlowCase& c)
+    : m_time(c.time), m_window(c.time), m_first_order_steps(c.numerics.first_order_steps) {
   if (c.motion.forced_given && c.motion.forced.periodicity.enabled) m_periodicity.emplace(c);
 }
 
@@ -115,6 +116,8 @@ std::optional<std::string> StoppingRule::reason_after(const StepRecord& record, 
     }
     return std::nullopt;
   }
+  // A converged first-order start is not the converged solution of the case's scheme.
+  if (record.step <= m_first_order_steps) return std::nullopt;
   const bool settled = m_window.settled(record.coefficients);
   if (drop >= m_time.residual_drop_orders && settled) {
     return fmt::format("residual dropped {:.2f} orders", drop);

@@ -71,6 +71,7 @@ class StoppingRule {
 
   TimeSettings m_time;
   CoefficientWindow m_window;
+  int m_first_order_steps = 0;  ///< steady runs do not stop on their residual before these end
   std::optional<PeriodicityMonitor> m_periodicity;
 };
 

@@ -33,6 +33,9 @@ namespace redyn::kernels {
 struct ImplicitOptions {
   int sweeps = 2;                    ///< symmetric (forward + backward) Gauss-Seidel sweeps
   double max_relative_change = 0.5;  ///< per node, |d rho| / rho and |d p| / p at most this
+  /// false: each node's correction is scaled by its own factor; true: the whole correction by
+  /// the smallest one (the direction of a Newton step is kept).
+  bool uniform_relaxation = false;
   /// Allocate room for the uninverted blocks (drivers that change some before inverting).
   bool keep_blocks = false;
 };
@@ -391,39 +394,85 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   }
 }
 
-/// \brief U <- U + a_i dU with a_i the largest of 1, 1/2, 1/4, ... (at least 2^-10, else 0)
-///        that keeps the relative change of density and pressure within the options' bound, so
-///        a start-up transient cannot make the state non-physical. Returns how many nodes took
-///        a_i < 1 (a steady solution does not depend on a_i).
+/// \brief What apply_implicit_correction() did.
+struct CorrectionReport {
+  Index relaxed_nodes = 0;  ///< nodes whose own factor a_i is below 1
+  double factor = 1.0;      ///< uniform relaxation: the factor applied to every node (min a_i)
+};
+
+namespace detail {
+
+/// \brief a_i: the largest of 1, 1/2, 1/4, ... (at least 2^-10, else 0) with which the
+///        relative change of density and pressure stays within `bound`.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double node_relaxation(const Conservative<Dim>& q,
+                                              const double (&d)[variable_count<Dim>], double bound,
+                                              const IdealGas& gas) {
+  const Primitive<Dim> old_state = to_primitive(q, gas);
+  double a = 1.0;
+  for (int attempt = 0; attempt <= 10; ++attempt) {
+    if (attempt > 0) a *= 0.5;
+    const Primitive<Dim> p = to_primitive(add_scaled(q, a, d), gas);
+    if (compat::abs(p.rho - old_state.rho) <= bound * old_state.rho &&
+        compat::abs(p.p - old_state.p) <= bound * old_state.p) {
+      return a;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace detail
+
+/// \brief U <- U + a_i dU with a_i from detail::node_relaxation() (options.max_relative_change),
+///        so a start-up transient cannot make the state non-physical; with
+///        options.uniform_relaxation every node takes a = min_i a_i instead, a damped Newton
+///        step. A steady solution does not depend on a_i.
 template <int Dim, class ExecSpace>
-Index apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& w,
-                                const ImplicitSmoother<Dim, ExecSpace>& s, Index node_count,
-                                const IdealGas& gas) {
+CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& w,
+                                           const ImplicitSmoother<Dim, ExecSpace>& s,
+                                           Index node_count, const IdealGas& gas) {
+  constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto du = s.correction;
   const double bound = s.options.max_relative_change;
-  Index relaxed = 0;
+  CorrectionReport report;
+  if (s.options.uniform_relaxation) {
+    Kokkos::parallel_reduce(
+        "kernels::implicit_relaxation_factor", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+        KOKKOS_LAMBDA(const Index i, double& smallest) {
+          double d[nvar];
+          for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
+          const double a = detail::node_relaxation(load_conservative<Dim>(u, i), d, bound, gas);
+          if (a < smallest) smallest = a;
+        },
+        Kokkos::Min<double>(report.factor));
+    const double a = report.factor;
+    // The count is the per-node one (how many nodes set or shared the limit); one reducer per
+    // reduction, as Kokkos 3.4 has no multi-reducer parallel_reduce.
+    Kokkos::parallel_reduce(
+        "kernels::implicit_apply_uniform_correction", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+        KOKKOS_LAMBDA(const Index i, Index& count) {
+          const Conservative<Dim> q = load_conservative<Dim>(u, i);
+          double d[nvar];
+          for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
+          if (detail::node_relaxation(q, d, bound, gas) < 1.0) ++count;
+          store(u, i, detail::add_scaled(q, a, d));
+        },
+        report.relaxed_nodes);
+    return report;
+  }
   Kokkos::parallel_reduce(
       "kernels::implicit_apply_correction", Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& count) {
         const Conservative<Dim> q = load_conservative<Dim>(u, i);
-        double d[variable_count<Dim>];
-        for (int v = 0; v < variable_count<Dim>; ++v) d[v] = du(i, v);
-        const Primitive<Dim> old_state = to_primitive(q, gas);
-        double a = 1.0;
-        bool ok = false;
-        for (int attempt = 0; attempt <= 10 && !ok; ++attempt) {
-          if (attempt > 0) a *= 0.5;
-          const Primitive<Dim> p = to_primitive(detail::add_scaled(q, a, d), gas);
-          ok = compat::abs(p.rho - old_state.rho) <= bound * old_state.rho &&
-               compat::abs(p.p - old_state.p) <= bound * old_state.p;
-        }
-        if (!ok) a = 0.0;
+        double d[nvar];
+        for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
+        const double a = detail::node_relaxation(q, d, bound, gas);
         if (a < 1.0) ++count;
         store(u, i, detail::add_scaled(q, a, d));
       },
-      relaxed);
-  return relaxed;
+      report.relaxed_nodes);
+  return report;
 }
 
 }  // namespace redyn::kernels

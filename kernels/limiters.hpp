@@ -34,6 +34,14 @@
 ///     the solver's units) (K dx)^(3/2) ~ 0.005 is far below the noise of a converging
 ///     iterate, so the cell-size limiter switches on and off at every smooth node. eps' ~
 ///     0.01-0.1 (larger limits less).
+///   - van Albada (G. D. van Albada, B. van Leer, W. W. Roberts, Astron. Astrophys. 108,
+///     76-84, 1982; the smooth edge form of Anderson, Thomas & van Leer, AIAA J. 24, 1453-1460,
+///     1986, doi:10.2514/3.9465, used by unstructured Newton solvers such as FUN3D and NSU3D):
+///     not a node factor but an edge average in the reconstruction (reconstruction.hpp,
+///     van_albada_states()), so phi = 1 here. It needs no min() over the neighbours and is
+///     differentiable everywhere, which a Newton-Krylov iteration needs to converge on a flow
+///     with shocks; eps_i^2 = (K dx_i)^3 as for Venkatakrishnan (the same K and length keys),
+///     above which variations are not limited.
 ///   - None: phi = 1.
 
 #include "kernels/gas.hpp"
@@ -53,9 +61,10 @@ namespace redyn::kernels {
 using mesh::Index;
 
 /// \brief Which limiter compute_limiters() applies.
-enum class LimiterType { None, BarthJespersen, Venkatakrishnan, VenkatakrishnanWang };
+enum class LimiterType { None, BarthJespersen, Venkatakrishnan, VenkatakrishnanWang, VanAlbada };
 
-/// \brief The configuration name of a limiter: "none", "barth_jespersen", "venkatakrishnan".
+/// \brief The configuration name of a limiter: "none", "barth_jespersen", "venkatakrishnan",
+///        "venkatakrishnan_wang", "van_albada".
 inline std::string_view to_string(LimiterType type) {
   switch (type) {
     case LimiterType::None:
@@ -66,14 +75,17 @@ inline std::string_view to_string(LimiterType type) {
       return "venkatakrishnan";
     case LimiterType::VenkatakrishnanWang:
       return "venkatakrishnan_wang";
+    case LimiterType::VanAlbada:
+      return "van_albada";
   }
   return "unknown";
 }
 
 /// \brief The limiter of a configuration name (see to_string()), or nothing.
 inline std::optional<LimiterType> limiter_type_from_name(std::string_view name) {
-  for (LimiterType t : {LimiterType::None, LimiterType::BarthJespersen,
-                        LimiterType::Venkatakrishnan, LimiterType::VenkatakrishnanWang}) {
+  for (LimiterType t :
+       {LimiterType::None, LimiterType::BarthJespersen, LimiterType::Venkatakrishnan,
+        LimiterType::VenkatakrishnanWang, LimiterType::VanAlbada}) {
     if (to_string(t) == name) return t;
   }
   return std::nullopt;
@@ -97,7 +109,8 @@ struct LimiterOptions {
   double wang_epsilon = 0.05;
 };
 
-/// \brief Per-mesh data of a limiter: Venkatakrishnan's eps_i^2 per node (empty otherwise).
+/// \brief Per-mesh data of a limiter: Venkatakrishnan's or van Albada's eps_i^2 per node
+///        (empty otherwise).
 ///        Built once by make_limiter(); copyable into kernels.
 template <int Dim, class ExecSpace>
 struct Limiter {
@@ -159,11 +172,11 @@ Limiter<Dim, ExecSpace> make_limiter(const mesh::DeviceMesh<Dim, ExecSpace>& mes
         "make_limiter: Venkatakrishnan-Wang eps' = " + std::to_string(options.wang_epsilon) +
         " must be a positive number");
   }
-  if (type != LimiterType::Venkatakrishnan) return limiter;
+  if (type != LimiterType::Venkatakrishnan && type != LimiterType::VanAlbada) return limiter;
   const double k = options.venkatakrishnan_k;
   if (!(k > 0.0) || !std::isfinite(k)) {
-    throw std::invalid_argument("make_limiter: Venkatakrishnan K = " + std::to_string(k) +
-                                " must be a positive number");
+    throw std::invalid_argument("make_limiter: Venkatakrishnan / van Albada K = " +
+                                std::to_string(k) + " must be a positive number");
   }
   limiter.epsilon2 = Kokkos::View<double*, typename ExecSpace::memory_space>(
       Kokkos::view_alloc(Kokkos::WithoutInitializing, "kernels::venkatakrishnan_epsilon2"),
@@ -300,7 +313,7 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
     throw std::invalid_argument("compute_limiters: limiter, mesh and fields disagree in size");
   }
   const Kokkos::RangePolicy<ExecSpace> nodes(0, mesh.node_count);
-  if (limiter.type == LimiterType::None) {
+  if (limiter.type == LimiterType::None || limiter.type == LimiterType::VanAlbada) {
     Kokkos::parallel_for(
         "kernels::limiter_none", nodes, KOKKOS_LAMBDA(const Index i) {
           for (int v = 0; v < nvar; ++v) phi(i, v) = 1.0;
@@ -347,7 +360,7 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
                                     const ViewArgument<double * [Dim + 2][Dim], ExecSpace>& grad,
                                     const ViewArgument<double * [Dim + 2], ExecSpace>& phi) {
   constexpr int nvar = variable_count<Dim>;
-  if (limiter.type == LimiterType::None) {
+  if (limiter.type == LimiterType::None || limiter.type == LimiterType::VanAlbada) {
     compute_gradients(op, mesh, w, grad);
     compute_limiters(limiter, mesh, w, grad, phi);
     return;

@@ -78,6 +78,47 @@ KOKKOS_FORCEINLINE_FUNCTION MusclStates<Dim> muscl_states(
   return s;
 }
 
+/// \brief van Albada's smooth average of the differences a and b (van Albada, van Leer &
+///        Roberts 1982): (a (b^2 + eps^2) + b (a^2 + eps^2)) / (a^2 + b^2 + 2 eps^2). It is a for
+///        a = b, near 0 where the two have opposite signs (an extremum), (a + b) / 2 for
+///        eps^2 >> a^2, b^2, and differentiable in a and b for eps^2 > 0.
+KOKKOS_FORCEINLINE_FUNCTION double van_albada_average(double a, double b, double epsilon2) {
+  const double denominator = a * a + b * b + 2.0 * epsilon2;
+  if (!(denominator > 0.0)) return 0.0;
+  return (a * (b * b + epsilon2) + b * (a * a + epsilon2)) / denominator;
+}
+
+/// \brief W_L and W_R of the edge from node i to node j with the van Albada edge limiter
+///        (Anderson, Thomas & van Leer, AIAA J. 24, 1453-1460, 1986, doi:10.2514/3.9465, in
+///        the edge-based form of unstructured codes): with D = W_j - W_i and each node's
+///        extrapolated upwind difference D_i = 2 g_i . dx - D (D_j = 2 g_j . dx - D),
+///
+///     W_L = W_i + va(D_i, D, eps_i^2) / 2,   W_R = W_j - va(D_j, D, eps_j^2) / 2.
+///
+///        Unlimited (eps -> infinity) this is the MUSCL state of muscl_states() with phi = 1
+///        (Fromm's kappa = 0 scheme); for a linear field with exact gradients D_i = D and both
+///        states are the midpoint value. Componentwise over the primitives.
+template <int Dim>
+KOKKOS_FORCEINLINE_FUNCTION MusclStates<Dim> van_albada_states(
+    const Vector<Dim>& dx, const Primitive<Dim>& w_i, const Primitive<Dim>& w_j,
+    const NodeGradient<Dim>& g_i, const NodeGradient<Dim>& g_j, double epsilon2_i,
+    double epsilon2_j) {
+  MusclStates<Dim> s{w_i, w_j};
+  for (int v = 0; v < Dim + 2; ++v) {
+    double projection_i = 0.0, projection_j = 0.0;
+    for (int k = 0; k < Dim; ++k) {
+      projection_i += g_i.g[v][k] * dx[k];
+      projection_j += g_j.g[v][k] * dx[k];
+    }
+    const double difference = primitive_component(w_j, v) - primitive_component(w_i, v);
+    primitive_component(s.left, v) +=
+        0.5 * van_albada_average(2.0 * projection_i - difference, difference, epsilon2_i);
+    primitive_component(s.right, v) -=
+        0.5 * van_albada_average(2.0 * projection_j - difference, difference, epsilon2_j);
+  }
+  return s;
+}
+
 /// \brief Positivity fallback: if the density or pressure of either reconstructed state is not
 ///        positive (or is NaN), both states become the first-order ones W_i, W_j. Returns true
 ///        when it did so, for the solver's count of first-order edges.
@@ -144,6 +185,9 @@ struct MusclEdgeStates {
   Kokkos::View<const double * [Dim + 2][Dim], memory_space> gradients;
   Kokkos::View<const double * [Dim + 2], memory_space> limiter;
   Kokkos::View<int*, memory_space> first_order_edges;
+  /// van Albada's eps_i^2 per node when the edge limiter is van Albada's (van_albada_states());
+  /// empty: node limiter values `limiter` (muscl_states()).
+  Kokkos::View<const double*, memory_space> van_albada_epsilon2;
   /// The positivity fallback is on (numerics.positivity_safeguard); off, a non-positive
   /// reconstructed state goes into the flux and the run stops on the non-physical state.
   bool positivity_safeguard = true;
@@ -166,9 +210,15 @@ struct MusclEdgeStates {
     if (order != ReconstructionOrder::First) {
       Vector<Dim> dx;
       for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - coordinates(i, k);
-      s = muscl_states(order, dx, w_i, w_j, node_gradient<Dim>(gradients, i),
-                       node_gradient<Dim>(gradients, j), node_limiter<Dim>(limiter, i),
-                       node_limiter<Dim>(limiter, j));
+      if (van_albada_epsilon2.extent(0) > 0) {
+        s = van_albada_states(dx, w_i, w_j, node_gradient<Dim>(gradients, i),
+                              node_gradient<Dim>(gradients, j), van_albada_epsilon2(i),
+                              van_albada_epsilon2(j));
+      } else {
+        s = muscl_states(order, dx, w_i, w_j, node_gradient<Dim>(gradients, i),
+                         node_gradient<Dim>(gradients, j), node_limiter<Dim>(limiter, i),
+                         node_limiter<Dim>(limiter, j));
+      }
     }
     const bool fallback = positivity_safeguard && order != ReconstructionOrder::First &&
                           apply_positivity_fallback(s, w_i, w_j);
@@ -180,14 +230,18 @@ struct MusclEdgeStates {
 
 /// \brief The MUSCL edge-state functor over a mesh's coordinates, node gradients and limiter
 ///        values; `first_order_edges` (one int per edge) is the workspace of the fallback
-///        flags.
+///        flags. A non-empty `van_albada_epsilon2` (one per node) selects the van Albada edge
+///        limiter instead of the node limiter values.
 template <int Dim, class ExecSpace>
 MusclEdgeStates<Dim, ExecSpace> make_muscl_edge_states(
     const mesh::DeviceMesh<Dim, ExecSpace>& mesh, ReconstructionOrder order,
     const ViewArgument<const double * [Dim + 2][Dim], ExecSpace>& gradients,
     const ViewArgument<const double * [Dim + 2], ExecSpace>& limiter,
-    const ViewArgument<int*, ExecSpace>& first_order_edges) {
+    const ViewArgument<int*, ExecSpace>& first_order_edges,
+    const Kokkos::View<const double*, typename ExecSpace::memory_space>& van_albada_epsilon2 = {}) {
   if (static_cast<Index>(first_order_edges.extent(0)) < mesh.edge_count ||
+      (van_albada_epsilon2.extent(0) > 0 &&
+       static_cast<Index>(van_albada_epsilon2.extent(0)) < mesh.node_count) ||
       static_cast<Index>(gradients.extent(0)) < mesh.node_count ||
       static_cast<Index>(limiter.extent(0)) < mesh.node_count) {
     throw std::invalid_argument("make_muscl_edge_states: fields smaller than the mesh");
@@ -198,6 +252,7 @@ MusclEdgeStates<Dim, ExecSpace> make_muscl_edge_states(
   states.gradients = gradients;
   states.limiter = limiter;
   states.first_order_edges = first_order_edges;
+  states.van_albada_epsilon2 = van_albada_epsilon2;
   return states;
 }
 

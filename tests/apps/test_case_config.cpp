@@ -54,7 +54,7 @@ numerics: {flux: ausm+up, entropy_fix: 0.2, linear_wave_fix: 0.05, order: 1, gra
 time: {mode: unsteady, cfl: 0.5, cfl_start: 0.1, cfl_ramp_steps: 50, end_time: 0.2,
        max_steps: 500, residual_drop_orders: 6, coefficient_tolerance: 1e-6,
        coefficient_window: 20, scheme: implicit, implicit_sweeps: 5, max_relative_change: 0.3,
-       krylov_iterations: 12, krylov_tolerance: 0.05, cfl_adapt: true}
+       relaxation: uniform, krylov_iterations: 12, krylov_tolerance: 0.05, cfl_adapt: true}
 loads: {patches: [wall, plane], reference_area: 2, reference_length: 0.5,
         moment_point: [0.3, 0.1]}
 output: {history_interval: 5, solution_interval: 100, surface: false, progress: never}
@@ -193,6 +193,7 @@ TEST_CASE("A case with every key parses to the expected settings") {
   CHECK(c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit);
   CHECK(c.time.implicit_sweeps == 5);
   CHECK(c.time.max_relative_change == 0.3);
+  CHECK(c.time.relaxation == TimeSettings::Relaxation::Uniform);
   CHECK(c.time.krylov_iterations == 12);
   CHECK(c.time.krylov_tolerance == 0.05);
   CHECK(c.time.cfl_adapt);
@@ -331,6 +332,20 @@ TEST_CASE("parse(resolved(c)) == c") {
             "numerics: {flux: hllc, limiter: none, gradient: green_gauss}\n"
             "output: {progress: always}\n",
         "vortex.yaml"));
+  }
+  SECTION("every limiter name parses to its own limiter and round-trips") {
+    const std::pair<const char*, NumericsSettings::Limiter> limiters[] = {
+        {"none", NumericsSettings::Limiter::None},
+        {"barth_jespersen", NumericsSettings::Limiter::BarthJespersen},
+        {"venkatakrishnan", NumericsSettings::Limiter::Venkatakrishnan},
+        {"venkatakrishnan_wang", NumericsSettings::Limiter::VenkatakrishnanWang},
+        {"van_albada", NumericsSettings::Limiter::VanAlbada}};
+    for (const auto& [name, limiter] : limiters) {
+      const FlowCase c = parse_case_text(
+          std::string(kMinimalCase) + "numerics: {limiter: " + name + "}\n", "limiter.yaml");
+      CHECK(c.numerics.limiter == limiter);
+      check_round_trip(c);
+    }
   }
   SECTION("doubles that need all 17 digits, extremes and awkward names") {
     FlowCase c;

@@ -154,6 +154,56 @@ TEST_CASE("implicit diagonal block by finite differences matches the analytic Ja
   CHECK(worst <= 1e-5);
 }
 
+TEST_CASE("relaxed implicit correction: per-node factors, or their minimum everywhere", "[unit]") {
+  // At rest, U = (rho, 0, 0, E) and dU = -s U change density and pressure by the fraction s, so
+  // with bound 0.5 node 3 (s = 3) takes 1/8, node 5 (s = 0.9) 1/2, and the rest (s = 0.01) 1.
+  const std::string spec = "rectangle(nx=5,ny=4,type=mixed)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
+  const kernels::IdealGas gas{1.4};
+  const auto fraction = [](mesh::Index i) { return i == 3 ? 3.0 : (i == 5 ? 0.9 : 0.01); };
+  const auto run = [&](bool uniform, std::vector<double>& density) {
+    const auto work = kernels::make_flow_workspace(dmesh);
+    kernels::ImplicitOptions options;
+    options.uniform_relaxation = uniform;
+    const auto smoother = kernels::make_implicit_smoother(
+        dmesh, mesh::colour_nodes(dmesh.node_count, zone.metrics.edges), {}, options);
+    auto u = Kokkos::create_mirror_view(work.conservative);
+    auto du = Kokkos::create_mirror_view(smoother.correction);
+    for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+      const double rho = 1.0 + 0.01 * static_cast<double>(i),
+                   energy = 2.5 + 0.02 * static_cast<double>(i);
+      u(i, 0) = rho;
+      u(i, 1) = u(i, 2) = du(i, 1) = du(i, 2) = 0.0;
+      u(i, 3) = energy;
+      du(i, 0) = -fraction(i) * rho;
+      du(i, 3) = -fraction(i) * energy;
+    }
+    Kokkos::deep_copy(work.conservative, u);
+    Kokkos::deep_copy(smoother.correction, du);
+    const kernels::CorrectionReport report =
+        kernels::apply_implicit_correction(work, smoother, dmesh.node_count, gas);
+    Kokkos::deep_copy(u, work.conservative);
+    density.resize(dmesh.node_count);
+    for (mesh::Index i = 0; i < dmesh.node_count; ++i) density[i] = u(i, 0);
+    return report;
+  };
+  std::vector<double> per_node, uniform;
+  const kernels::CorrectionReport a = run(false, per_node);
+  const kernels::CorrectionReport b = run(true, uniform);
+  CHECK(a.relaxed_nodes == 2);
+  CHECK(b.relaxed_nodes == 2);
+  CHECK(b.factor == 0.125);
+  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+    const double rho = 1.0 + 0.01 * static_cast<double>(i);
+    const double own = i == 3 ? 0.125 : (i == 5 ? 0.5 : 1.0);
+    INFO("node " << i);
+    CHECK(per_node[i] == Approx(rho * (1.0 - own * fraction(i))).epsilon(1e-14));
+    CHECK(uniform[i] == Approx(rho * (1.0 - 0.125 * fraction(i))).epsilon(1e-14));
+  }
+}
+
 TEST_CASE("first-order implicit steady solver converges 8 orders on a small subsonic case",
           "[unit]") {
   const std::string spec = "cylinder(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4)";

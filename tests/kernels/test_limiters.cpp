@@ -1,8 +1,10 @@
 // Slope limiters and MUSCL reconstruction: Barth-Jespersen leaves linear fields unlimited and
 // keeps the midpoint states of a step within the neighbourhood bounds; Venkatakrishnan tends to
 // 1 for smooth fields as K grows; phi stays in [0, 1]; linear fields are reconstructed exactly;
-// the positivity fallback returns edges to first order and is counted; every backend gives the
-// same bits, and so does the fused gradient + limiter pass.
+// the positivity fallback returns edges to first order and is counted; the van Albada edge
+// limiter is a smooth convex average, exact for linear fields and far below the unlimited
+// overshoot at a step; every backend gives the same bits, and so does the fused gradient +
+// limiter pass.
 #include "kernels/execution_spaces.hpp"
 #include "kernels/gradients.hpp"
 #include "kernels/limiters.hpp"
@@ -93,13 +95,17 @@ EdgeStateResult<Dim, ExecSpace> edge_states(const DeviceMesh<Dim, ExecSpace>& m,
                                             ReconstructionOrder order,
                                             const PrimitiveView<Dim, ExecSpace>& w,
                                             const GradientField<Dim, ExecSpace>& grad,
-                                            const LimiterField<Dim, ExecSpace>& phi) {
+                                            const LimiterField<Dim, ExecSpace>& phi,
+                                            const Limiter<Dim, ExecSpace>* edge_limiter = nullptr) {
   EdgeStateResult<Dim, ExecSpace> r;
   r.left = decltype(r.left)("test::left", m.edge_count);
   r.right = decltype(r.right)("test::right", m.edge_count);
   r.flags = decltype(r.flags)("test::first_order_edges", m.edge_count);
-  const MusclEdgeStates<Dim, ExecSpace> states =
-      make_muscl_edge_states(m, order, grad, phi, r.flags);
+  const MusclEdgeStates<Dim, ExecSpace> states = make_muscl_edge_states(
+      m, order, grad, phi, r.flags,
+      edge_limiter
+          ? Kokkos::View<const double*, typename ExecSpace::memory_space>(edge_limiter->epsilon2)
+          : Kokkos::View<const double*, typename ExecSpace::memory_space>());
   const auto edge_nodes = m.edge_nodes;
   const auto left = r.left;
   const auto right = r.right;
@@ -418,8 +424,9 @@ void check_fused_pass(const DeviceMesh<Dim>& m, const PrimitiveView<Dim>& w) {
        {GradientMethod::CorrectedGreenGauss, GradientMethod::PlainGreenGauss,
         GradientMethod::WeightedLeastSquares}) {
     const auto op = make_gradient_operator(m, method);
-    for (LimiterType type : {LimiterType::None, LimiterType::BarthJespersen,
-                             LimiterType::Venkatakrishnan, LimiterType::VenkatakrishnanWang}) {
+    for (LimiterType type :
+         {LimiterType::None, LimiterType::BarthJespersen, LimiterType::Venkatakrishnan,
+          LimiterType::VenkatakrishnanWang, LimiterType::VanAlbada}) {
       INFO(Dim << "-D, " << to_string(method) << " " << to_string(type));
       const auto limiter = make_limiter(m, type, LimiterOptions{});
       GradientField<Dim, Space> grad_apart("test::grad_apart", m.node_count);
@@ -488,7 +495,8 @@ TEST_CASE("limiter factors: published formulas, limits and names", "[unit]") {
 namespace {
 
 template <int Dim>
-void require_exact_midpoints(const std::string& source, double jitter) {
+void require_exact_midpoints(const std::string& source, double jitter,
+                             LimiterType edge = LimiterType::None) {
   const auto m = device_mesh<Dim>(prepared_mesh(source, jitter));
   const HostMesh<Dim> h(m);
   // Density and pressure shifted to stay positive on the whole (NACA: 30-chord) domain, so
@@ -499,7 +507,9 @@ void require_exact_midpoints(const std::string& source, double jitter) {
   const auto w = sample(m, f);
   const auto grad = gradients_of(m, w);
   const auto phi = limiter_of(m, LimiterType::None, w, grad);
-  const auto second = edge_states(m, ReconstructionOrder::Second, w, grad, phi);
+  const auto edge_limiter = make_limiter(m, edge, LimiterOptions{});
+  const auto second = edge_states(m, ReconstructionOrder::Second, w, grad, phi,
+                                  edge == LimiterType::VanAlbada ? &edge_limiter : nullptr);
   const auto first = edge_states(m, ReconstructionOrder::First, w, grad, phi);
   const auto left = to_host(second.left), right = to_host(second.right);
   const auto left1 = to_host(first.left), right1 = to_host(first.right);
@@ -519,7 +529,8 @@ void require_exact_midpoints(const std::string& source, double jitter) {
       REQUIRE(right1(e, v) == wh(j, v));
     }
   }
-  INFO(source << " jitter " << jitter << ": worst relative midpoint error " << worst);
+  INFO(source << " jitter " << jitter << " " << to_string(edge)
+              << ": worst relative midpoint error " << worst);
   CHECK(worst <= 1e-12);
 }
 
@@ -530,6 +541,75 @@ TEST_CASE("MUSCL states of linear fields are exact at the edge midpoint", "[unit
   require_exact_midpoints<2>("naca(digits=0012,level=coarse)", 0.0);
   require_exact_midpoints<3>("box(nx=4,ny=3,nz=5,type=hex)", 0.12);
   require_exact_midpoints<3>("box(nx=4,ny=3,nz=6,type=mixed)", 0.12);
+  require_exact_midpoints<2>("rectangle(nx=7,ny=5,type=mixed)", 0.3, LimiterType::VanAlbada);
+  require_exact_midpoints<2>("naca(digits=0012,level=coarse)", 0.0, LimiterType::VanAlbada);
+  require_exact_midpoints<3>("box(nx=4,ny=3,nz=6,type=mixed)", 0.12, LimiterType::VanAlbada);
+}
+
+TEST_CASE("van Albada's average is a smooth convex combination of its differences", "[unit]") {
+  // A convex combination of a and b with weights (b^2 + e) and (a^2 + e): within [a, b].
+  for (double a : {-3.0, -1.0, -0.1, 0.0, 0.2, 1.0, 4.0}) {
+    for (double b : {-2.0, -0.5, 0.0, 0.3, 1.0, 5.0}) {
+      for (double e : {1e-12, 1e-3, 1.0}) {
+        INFO("a " << a << " b " << b << " eps^2 " << e);
+        const double va = van_albada_average(a, b, e);
+        CHECK(va >= std::min(a, b) - 1e-15);
+        CHECK(va <= std::max(a, b) + 1e-15);
+      }
+    }
+  }
+  // Equal differences pass unchanged; opposite ones cancel; eps^2 >> a^2, b^2 gives the mean.
+  CHECK(van_albada_average(0.7, 0.7, 1e-3) == Approx(0.7).epsilon(1e-15));
+  CHECK(van_albada_average(0.7, -0.7, 1e-3) == 0.0);
+  CHECK(van_albada_average(0.2, 1.0, 1e8) == Approx(0.6).epsilon(1e-8));
+  // At an extremum (b -> 0) the limited difference falls smoothly: the one-sided derivatives
+  // in b agree (what the Newton-Krylov iteration needs), unlike a min()-based limiter.
+  const double h = 1e-6, a = 0.5, e = 1e-4;
+  const double left = (van_albada_average(a, 0.0, e) - van_albada_average(a, -h, e)) / h;
+  const double right = (van_albada_average(a, h, e) - van_albada_average(a, 0.0, e)) / h;
+  CHECK(left == Approx(right).epsilon(1e-4));
+  CHECK(van_albada_average(0.0, 0.0, 0.0) == 0.0);
+}
+
+TEST_CASE("van Albada edge states of a step stay within their bound, unlike unlimited MUSCL",
+          "[unit]") {
+  const auto m = device_mesh<2>(prepared_mesh("rectangle(nx=24,ny=24,type=mixed)", 0.3));
+  const HostMesh<2> h(m);
+  const auto w = sample(m, StepField<2>());
+  const auto grad = gradients_of(m, w);
+  const auto none = limiter_of(m, LimiterType::None, w, grad);
+  LimiterOptions sharp;
+  sharp.venkatakrishnan_k = 0.1;  // eps^2 = (0.1 dx)^3, far below the jump squared
+  const auto van_albada = make_limiter(m, LimiterType::VanAlbada, sharp);
+  const auto unlimited = edge_states(m, ReconstructionOrder::Second, w, grad, none);
+  const auto limited = edge_states(m, ReconstructionOrder::Second, w, grad, none, &van_albada);
+  const auto wh = to_host(w);
+  // The largest excursion of an edge state outside the range of the edge's two node values,
+  // relative to the jump.
+  const auto overshoot = [&](const auto& result) {
+    const auto left = to_host(result.left), right = to_host(result.right);
+    double worst = 0.0;
+    for (Index e = 0; e < h.edge_count; ++e) {
+      const Index i = h.edge_nodes(e, 0), j = h.edge_nodes(e, 1);
+      for (int v = 0; v < 4; ++v) {
+        const double lo = std::min(wh(i, v), wh(j, v)), hi = std::max(wh(i, v), wh(j, v));
+        const double jump = 0.875 + 2.0 * v;
+        for (double s : {left(e, v), right(e, v)}) {
+          worst = std::max(worst, std::max(lo - s, s - hi) / jump);
+        }
+      }
+    }
+    return worst;
+  };
+  const double free = overshoot(unlimited), bounded = overshoot(limited);
+  INFO("unlimited overshoot " << free << ", van Albada " << bounded);
+  // van Albada's bound: with D = W_j - W_i and the upwind difference a = -t D (t > 0, an
+  // extremum), va = D t (t - 1) / (1 + t^2) at eps = 0, most negative at t = sqrt(2) - 1, where
+  // W_L - W_i = va / 2 = -(sqrt(2) - 1) / 4 D: no state leaves its edge's range by more than
+  // 0.1036 of the edge's jump (eps > 0 only shrinks the excursion).
+  const double bound = (std::sqrt(2.0) - 1.0) / 4.0;
+  CHECK(free > 4.0 * bound);
+  CHECK(bounded <= bound * (1.0 + 1e-9));
 }
 
 TEST_CASE("positivity fallback returns an edge to first order and is counted", "[unit]") {
@@ -604,6 +684,11 @@ TEMPLATE_LIST_TEST_CASE("limiters and MUSCL states are bitwise identical on ever
         append(states.left);
         append(states.right);
       }
+      const auto none = limiter_of(m, LimiterType::None, w, grad);
+      const auto van_albada = make_limiter(m, LimiterType::VanAlbada, LimiterOptions{});
+      const auto states = edge_states(m, ReconstructionOrder::Second, w, grad, none, &van_albada);
+      append(states.left);
+      append(states.right);
     }
     return out;
   };
