@@ -38,9 +38,23 @@ struct CommonSurfaceInterface {
   InterfaceReport last;
 };
 
+/// \brief What update_interface_overlap() must redo after a motion.
+struct OverlapUpdate {
+  /// Whether side A's (B's) grid may have moved since the last update. A side whose
+  /// coordinates are unchanged keeps its piece geometry, and side B its bins (the same inputs
+  /// give the same bits); with neither moved nothing is recomputed. Say false only when the
+  /// coordinates are known to be unchanged (a fixed grid).
+  bool side_a_moved = true;
+  bool side_b_moved = true;
+  /// Whether to measure the coverage now (a reduction and a host copy): the time loop asks
+  /// for it only when a report is read (interface_coverage()), not after every stage's update.
+  bool coverage = true;
+};
+
 template <int Dim, class ExecSpace, class CoordinateView>
 InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>& c,
-                                         const CoordinateView& x_a, const CoordinateView& x_b);
+                                         const CoordinateView& x_a, const CoordinateView& x_b,
+                                         const OverlapUpdate& what = {});
 
 /// \brief Builds the interface between patch `patch_a` of (zone_a, mesh_a) and `patch_b` of
 ///        (zone_b, mesh_b): host topology, device sides, bins sized from the current geometry,
@@ -99,25 +113,10 @@ CommonSurfaceInterface<Dim, ExecSpace> build_common_surface_interface(
   return c;
 }
 
-/// \brief Per step, after the grids moved: recomputes both sides' piece geometry from the
-///        current coordinates and the overlap (sub-faces, weights). Returns the coverage part of
-///        the report (also kept in interface.last).
-template <int Dim, class ExecSpace, class CoordinateView>
-InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>& c,
-                                         const CoordinateView& x_a, const CoordinateView& x_b) {
-  compat::ScopedRegion region("chimera::update_interface_overlap");
-  update_interface_side_geometry(c.side_a, x_a);
-  update_interface_side_geometry(c.side_b, x_b);
-  InterfaceReport r;
-  r.name = c.name;
-  r.reallocated = compute_interface_overlap(c.overlap, c.side_a, c.side_b, c.bins_b, c.settings);
-  if (c.sub_flux.extent(0) < static_cast<std::size_t>(c.overlap.capacity)) {
-    c.sub_flux = decltype(c.sub_flux)("chimera::" + c.name + "::sub_flux", c.overlap.capacity);
-    r.reallocated = true;
-  }
-  r.entries_a = c.side_a.entry_count;
-  r.entries_b = c.side_b.entry_count;
-  r.sub_faces = c.overlap.sub_face_count;
+/// \brief Coverage of the current overlap (sum l' / sum l per side, entries without partners)
+///        into interface.last, which it returns: one deterministic reduction and a host copy.
+template <int Dim, class ExecSpace>
+InterfaceReport interface_coverage(CommonSurfaceInterface<Dim, ExecSpace>& c) {
   const auto a = c.side_a;
   const auto b = c.side_b;
   const auto o = c.overlap;
@@ -136,12 +135,48 @@ InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>&
           out[5] += o.entry_offsets_b(j + 1) == o.entry_offsets_b(j);
         }
       });
+  InterfaceReport& r = c.last;
   r.coverage_a = sums[0] > 0.0 ? sums[1] / sums[0] : 0.0;
   r.unpartnered_a = static_cast<Index>(sums[2]);
   r.coverage_b = sums[3] > 0.0 ? sums[4] / sums[3] : 0.0;
   r.unpartnered_b = static_cast<Index>(sums[5]);
-  c.last = r;
   return r;
+}
+
+/// \brief Per step, after the grids moved: recomputes the piece geometry of the sides that
+///        moved from the current coordinates and the overlap (sub-faces, weights). Returns the
+///        geometry part of the report (also kept in interface.last); its coverage is measured
+///        only with `what.coverage` (else interface_coverage() does it when needed).
+template <int Dim, class ExecSpace, class CoordinateView>
+InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>& c,
+                                         const CoordinateView& x_a, const CoordinateView& x_b,
+                                         const OverlapUpdate& what) {
+  if (!what.side_a_moved && !what.side_b_moved) {
+    // Neither grid moved: the overlap of the last update is current.
+    c.last.reallocated = false;
+    return what.coverage ? interface_coverage(c) : c.last;
+  }
+  compat::ScopedRegion region("chimera::update_interface_overlap");
+  if (what.side_a_moved) {
+    update_interface_side_geometry(c.side_a, x_a);
+  }
+  if (what.side_b_moved) {
+    update_interface_side_geometry(c.side_b, x_b);
+  }
+  InterfaceReport& r = c.last;
+  if (r.name != c.name) {
+    r.name = c.name;
+  }
+  r.reallocated = compute_interface_overlap(c.overlap, c.side_a, c.side_b, c.bins_b, c.settings,
+                                            what.side_b_moved);
+  if (c.sub_flux.extent(0) < static_cast<std::size_t>(c.overlap.capacity)) {
+    c.sub_flux = decltype(c.sub_flux)("chimera::" + c.name + "::sub_flux", c.overlap.capacity);
+    r.reallocated = true;
+  }
+  r.entries_a = c.side_a.entry_count;
+  r.entries_b = c.side_b.entry_count;
+  r.sub_faces = c.overlap.sub_face_count;
+  return what.coverage ? interface_coverage(c) : r;
 }
 
 }  // namespace redyn::chimera

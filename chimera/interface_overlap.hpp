@@ -20,12 +20,14 @@
 /// non-matching discretisations side B's coverage is 1 up to the chord-height difference of
 /// the two discretisations, O(h^2 / R).
 ///
-/// Candidate search: uniform bins over side B's piece centroids (item_bins.hpp), rebuilt every
-/// update; each side-A piece visits the bins its bounding box (widened by the largest side-B
-/// piece, and along its normal by the gap tolerance) meets. Count pass, exclusive scan, fill pass:
-/// the sub-faces are ordered by side-A piece, then bin, then side-B piece, the same on every
-/// backend. Side B's per-entry list is a counting sort of the sub-faces by side-B entry, sorted
-/// within each entry by sub-face index.
+/// Candidate search: uniform bins over side B's piece centroids (item_bins.hpp), rebuilt when
+/// side B moved; each side-A piece visits the bins its bounding box (widened by the largest
+/// side-B piece, and along its normal by the gap tolerance) meets. One pass evaluates every
+/// candidate pair once and stages each piece's overlaps in fixed per-piece slots (sized from
+/// the previous updates; an overflow falls back to a fill pass that evaluates them again), an
+/// exclusive scan places them: the sub-faces are ordered by side-A piece, then bin, then side-B
+/// piece, the same on every backend. Side B's per-entry list is a counting sort of the
+/// sub-faces by side-B entry, sorted within each entry by sub-face index.
 
 #include "chimera/interface_side.hpp"
 #include "chimera/item_bins.hpp"
@@ -50,25 +52,46 @@ struct OverlapSettings {
   double capacity_factor = 2.0;
 };
 
-/// \brief Overlap of piece p of side A with piece q of side B: returns the measure (0 when they
-///        do not overlap) and sets `centroid`.
-template <int Dim, class SideA, class SideB>
-KOKKOS_INLINE_FUNCTION double piece_overlap(const SideA& a, Index p, const SideB& b, Index q,
-                                            const OverlapSettings& s, Point<Dim>& centroid) {
-  const double lp = a.piece_area(p);
-  const double lq = b.piece_area(q);
-  if (!(lp > 0.0) || !(lq > 0.0)) {
-    return 0.0;
-  }
-  Point<Dim> np, nq, cp, cq;
+namespace detail {
+/// Side-A piece p's data that every candidate q of one query needs: computed once per query
+/// instead of once per candidate (the same expressions, so the same bits).
+template <int Dim>
+struct PieceQuery {
+  Index p = 0;
+  double lp = 0.0;
+  Point<Dim> np, cp;
+};
+
+template <int Dim, class SideA>
+KOKKOS_INLINE_FUNCTION PieceQuery<Dim> piece_query(const SideA& a, Index p) {
+  PieceQuery<Dim> pq;
+  pq.p = p;
+  pq.lp = a.piece_area(p);
   for (int k = 0; k < Dim; ++k) {
-    np[k] = a.piece_area_vector(p, k) / lp;
-    nq[k] = b.piece_area_vector(q, k) / lq;
-    cp[k] = a.piece_centroid(p, k);
-    cq[k] = b.piece_centroid(q, k);
+    pq.np[k] = a.piece_area_vector(p, k) / pq.lp;
+    pq.cp[k] = a.piece_centroid(p, k);
   }
-  if (-dot(np, nq) < s.min_normal_opposition) {
+  return pq;
+}
+
+/// Overlap of the queried side-A piece (lp > 0, checked by the caller) with side-B piece q.
+/// The rejections are tried cheapest first (bounding boxes before q's normal); each is the
+/// same test on the same values as before, so the order does not change which pairs count.
+template <int Dim, class SideA, class SideB>
+KOKKOS_INLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, const SideA& a,
+                                               const SideB& b, Index q, const OverlapSettings& s,
+                                               Point<Dim>& centroid) {
+  const Index p = pq.p;
+  const double lp = pq.lp;
+  const double lq = b.piece_area(q);
+  if (!(lq > 0.0)) {
     return 0.0;
+  }
+  const Point<Dim>& np = pq.np;
+  const Point<Dim>& cp = pq.cp;
+  Point<Dim> cq;
+  for (int k = 0; k < Dim; ++k) {
+    cq[k] = b.piece_centroid(q, k);
   }
   const double size = Dim == 2 ? compat::fmax(lp, lq) : compat::sqrt(compat::fmax(lp, lq));
   // Bounding boxes (widened along p's normal by the gap) must meet: a cheap rejection.
@@ -78,6 +101,13 @@ KOKKOS_INLINE_FUNCTION double piece_overlap(const SideA& a, Index p, const SideB
     if (compat::abs(cq[k] - cp[k]) > reach) {
       return 0.0;
     }
+  }
+  Point<Dim> nq;
+  for (int k = 0; k < Dim; ++k) {
+    nq[k] = b.piece_area_vector(q, k) / lq;
+  }
+  if (-dot(np, nq) < s.min_normal_opposition) {
+    return 0.0;
   }
   if (compat::abs(dot(cq - cp, np)) > s.gap_tolerance * size) {
     return 0.0;
@@ -144,6 +174,33 @@ KOKKOS_INLINE_FUNCTION double piece_overlap(const SideA& a, Index p, const SideB
   }
 }
 
+/// Candidate box of side-A piece p: its bounding box widened along its normal by the gap.
+template <int Dim, class SideA>
+KOKKOS_INLINE_FUNCTION void piece_query_box(const SideA& a, Index p, const OverlapSettings& s,
+                                            Point<Dim>& lo, Point<Dim>& hi) {
+  const double size = Dim == 2 ? a.piece_area(p) : compat::sqrt(a.piece_area(p));
+  for (int k = 0; k < Dim; ++k) {
+    const double w =
+        a.piece_half_extent(p, k) +
+        s.gap_tolerance * size * compat::abs(a.piece_area_vector(p, k) / a.piece_area(p));
+    lo[k] = a.piece_centroid(p, k) - w;
+    hi[k] = a.piece_centroid(p, k) + w;
+  }
+}
+}  // namespace detail
+
+/// \brief Overlap of piece p of side A with piece q of side B: returns the measure (0 when they
+///        do not overlap) and sets `centroid`.
+template <int Dim, class SideA, class SideB>
+KOKKOS_INLINE_FUNCTION double piece_overlap(const SideA& a, Index p, const SideB& b, Index q,
+                                            const OverlapSettings& s, Point<Dim>& centroid) {
+  const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
+  if (!(pq.lp > 0.0)) {
+    return 0.0;
+  }
+  return detail::piece_overlap_of<Dim>(pq, a, b, q, s, centroid);
+}
+
 /// \brief Sub-faces of the common refinement of sides A and B (see the file comment). Sub-face
 ///        s joins side-A entry sub_entry_a(s) and side-B entry sub_entry_b(s); its area vector
 ///        points out of grid A (into grid B).
@@ -155,13 +212,18 @@ struct InterfaceOverlap {
 
   Index capacity = 0;
   Index sub_face_count = 0;
-  /// Sub-faces of side-A piece p: piece_offsets(p) .. piece_offsets(p+1).
+  /// Sub-faces of side-A piece p: piece_offsets(p) .. piece_offsets(p+1). Two more slots:
+  /// piece_offsets(piece_count + 1) counts the pieces whose overlaps outgrew their staging
+  /// slots in the last update (0 otherwise; see stage_capacity).
   View<Index*> piece_offsets;
   /// Sub-faces of side-A entry i: entry_offsets_a(i) .. entry_offsets_a(i+1) (contiguous).
   View<Index*> entry_offsets_a;
   /// Sub-faces of side-B entry j: by_b(entry_offsets_b(j) .. entry_offsets_b(j+1)).
   View<Index*> entry_offsets_b;
   View<Index*> by_b;
+  /// Work of side B's counting sort: sub-faces per side-B entry and the fill cursor. Both are
+  /// zero between updates (the last kernel of an update clears them for the next one).
+  View<Index*> count_b;
   View<Index*> cursor_b;
   View<Index*> sub_piece_a;
   View<Index*> sub_piece_b;
@@ -173,6 +235,19 @@ struct InterfaceOverlap {
   /// Sum of the sub-face measures of each entry (l_i covered).
   View<double*> covered_a;
   View<double*> covered_b;
+  /// Staging of the one overlap pass: side-A piece p keeps its first stage_capacity overlaps
+  /// (side-B piece, measure, centroid) in slots p * stage_capacity + k, and counts them all.
+  /// The pass replaces a count pass and a fill pass that both evaluated every candidate pair;
+  /// the sub-faces are then copied into place. A piece with more overlaps than slots makes
+  /// that update fill directly (the old fill pass) and the staging grow (capacity_factor x
+  /// the largest count; 0 before the first update).
+  Index stage_capacity = 0;
+  View<Index*> stage_piece_b;
+  View<double*> stage_area;
+  View<double* [Dim]> stage_centroid;
+  /// Host copy of piece_offsets(piece_count .. piece_count + 1): the sub-face total and the
+  /// overflow count, brought back together (the update's one host round trip).
+  typename View<Index*>::HostMirror totals_host;
 };
 
 namespace detail {
@@ -190,74 +265,110 @@ void allocate_sub_faces(InterfaceOverlap<Dim, ExecSpace>& o, Index capacity) {
   o.sub_area_vector = typename O::template View<double* [Dim]>(l + "::sub_area_vector", capacity);
   o.sub_centroid = typename O::template View<double* [Dim]>(l + "::sub_centroid", capacity);
 }
+
+template <int Dim, class ExecSpace>
+void allocate_staging(InterfaceOverlap<Dim, ExecSpace>& o, Index pieces, Index per_piece) {
+  o.stage_capacity = per_piece;
+  const std::string l = "chimera::overlap";
+  using O = InterfaceOverlap<Dim, ExecSpace>;
+  const std::size_t n = static_cast<std::size_t>(pieces) * static_cast<std::size_t>(per_piece);
+  o.stage_piece_b = typename O::template View<Index*>(l + "::stage_piece_b", n);
+  o.stage_area = typename O::template View<double*>(l + "::stage_area", n);
+  o.stage_centroid = typename O::template View<double* [Dim]>(l + "::stage_centroid", n);
+}
 }  // namespace detail
 
-/// \brief Overlap storage for two sides (sub-face arrays sized on the first compute).
+/// \brief Overlap storage for two sides (sub-face arrays and staging sized on the first
+///        compute).
 template <int Dim, class ExecSpace>
 InterfaceOverlap<Dim, ExecSpace> make_interface_overlap(const InterfaceSide<Dim, ExecSpace>& a,
                                                         const InterfaceSide<Dim, ExecSpace>& b) {
   InterfaceOverlap<Dim, ExecSpace> o;
   const std::string l = "chimera::overlap";
   using O = InterfaceOverlap<Dim, ExecSpace>;
-  o.piece_offsets = typename O::template View<Index*>(l + "::piece_offsets", a.piece_count + 1);
+  o.piece_offsets = typename O::template View<Index*>(l + "::piece_offsets", a.piece_count + 2);
   o.entry_offsets_a = typename O::template View<Index*>(l + "::entry_offsets_a", a.entry_count + 1);
   o.entry_offsets_b = typename O::template View<Index*>(l + "::entry_offsets_b", b.entry_count + 1);
+  o.count_b = typename O::template View<Index*>(l + "::count_b", b.entry_count);
   o.cursor_b = typename O::template View<Index*>(l + "::cursor_b", b.entry_count);
   o.covered_a = typename O::template View<double*>(l + "::covered_a", a.entry_count);
   o.covered_b = typename O::template View<double*>(l + "::covered_b", b.entry_count);
+  o.totals_host = typename O::template View<Index*>::HostMirror(l + "::totals_host", 2);
   detail::allocate_sub_faces(o, 0);
+  detail::allocate_staging(o, a.piece_count, 0);
   return o;
 }
 
 /// \brief Recomputes the sub-faces of sides A and B, whose geometry must be current
-///        (update_interface_side_geometry) and whose side-B bins are rebuilt here. Returns
-///        true when the sub-face arrays had to grow (the only allocation; the capacity is
-///        capacity_factor times the count, so it happens on the first call and rarely after).
+///        (update_interface_side_geometry). Side B's bins are rebuilt here unless
+///        `rebuild_bins` is false, which the caller may say only when side B's geometry has not
+///        changed since the last rebuild (its grid did not move). Returns true when the
+///        sub-face arrays or the staging had to grow (the only allocations; capacity_factor
+///        times the count, so on the first call and rarely after).
 template <int Dim, class ExecSpace>
 bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
                                const InterfaceSide<Dim, ExecSpace>& a,
                                const InterfaceSide<Dim, ExecSpace>& b,
-                               ItemBins<Dim, ExecSpace>& bins_b, const OverlapSettings& settings) {
+                               ItemBins<Dim, ExecSpace>& bins_b, const OverlapSettings& settings,
+                               bool rebuild_bins = true) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  rebuild_item_bins(bins_b, b.piece_count, b.piece_centroid, b.piece_half_extent);
+  if (rebuild_bins) {
+    rebuild_item_bins(bins_b, b.piece_count, b.piece_centroid, b.piece_half_extent);
+  }
   const ItemBins<Dim, ExecSpace> bins = bins_b;
   const OverlapSettings s = settings;
-  const auto offsets = overlap.piece_offsets;
   const Index np = a.piece_count;
-  // Count pass: overlapping side-B pieces of each side-A piece.
-  Kokkos::parallel_for(
-      "chimera::overlap_count", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
-        Point<Dim> lo, hi;
-        const double size = Dim == 2 ? a.piece_area(p) : compat::sqrt(a.piece_area(p));
-        for (int k = 0; k < Dim; ++k) {
-          const double w =
-              a.piece_half_extent(p, k) +
-              s.gap_tolerance * size * compat::abs(a.piece_area_vector(p, k) / a.piece_area(p));
-          lo[k] = a.piece_centroid(p, k) - w;
-          hi[k] = a.piece_centroid(p, k) + w;
-        }
-        Index count = 0;
-        bins.for_each_candidate(lo, hi, [&](const Index q) {
-          Point<Dim> c;
-          if (piece_overlap<Dim>(a, p, b, q, s, c) > 0.0) {
-            ++count;
-          }
-          return false;
-        });
-        offsets(p + 1) = count;
-      });
-  Kokkos::parallel_scan(
-      "chimera::overlap_offsets", Policy(0, np + 1),
-      KOKKOS_LAMBDA(const Index p, Index& sum, const bool final) {
-        const Index count = p == 0 ? 0 : offsets(p);
-        sum += count;
-        if (final) {
-          offsets(p) = sum;
-        }
-      });
-  Index total = 0;
-  Kokkos::deep_copy(total, Kokkos::subview(offsets, np));
   bool grew = false;
+  {
+    // The one overlap pass: every candidate pair evaluated once, the overlaps staged per piece.
+    const auto offsets = overlap.piece_offsets;
+    const auto stage_piece_b = overlap.stage_piece_b;
+    const auto stage_area = overlap.stage_area;
+    const auto stage_centroid = overlap.stage_centroid;
+    const Index slots = overlap.stage_capacity;
+    Kokkos::parallel_for(
+        "chimera::overlap_pieces", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
+          Point<Dim> lo, hi;
+          detail::piece_query_box<Dim>(a, p, s, lo, hi);
+          const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
+          Index count = 0;
+          if (pq.lp > 0.0) {
+            bins.for_each_candidate(lo, hi, [&](const Index q) {
+              Point<Dim> c;
+              const double area = detail::piece_overlap_of<Dim>(pq, a, b, q, s, c);
+              if (area > 0.0) {
+                if (count < slots) {
+                  const Index slot = p * slots + count;
+                  stage_piece_b(slot) = q;
+                  stage_area(slot) = area;
+                  for (int k = 0; k < Dim; ++k) {
+                    stage_centroid(slot, k) = c[k];
+                  }
+                }
+                ++count;
+              }
+              return false;
+            });
+          }
+          offsets(p + 1) = count;
+          if (count > slots) {
+            Kokkos::atomic_add(&offsets(np + 1), Index(1));
+          }
+        });
+    Kokkos::parallel_scan(
+        "chimera::overlap_offsets", Policy(0, np + 1),
+        KOKKOS_LAMBDA(const Index p, Index& sum, const bool final) {
+          const Index count = p == 0 ? 0 : offsets(p);
+          sum += count;
+          if (final) {
+            offsets(p) = sum;
+          }
+        });
+  }
+  Kokkos::deep_copy(overlap.totals_host,
+                    Kokkos::subview(overlap.piece_offsets, std::make_pair(np, np + 2)));
+  const Index total = overlap.totals_host(0);
+  const bool staged = overlap.totals_host(1) == 0;
   if (total > overlap.capacity) {
     detail::allocate_sub_faces(
         overlap, static_cast<Index>(settings.capacity_factor * static_cast<double>(total)) + 16);
@@ -265,62 +376,94 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   }
   overlap.sub_face_count = total;
   const InterfaceOverlap<Dim, ExecSpace> o = overlap;
-  // Fill pass: the same candidates in the same order.
-  Kokkos::parallel_for(
-      "chimera::overlap_fill", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
-        Point<Dim> lo, hi;
-        const double size = Dim == 2 ? a.piece_area(p) : compat::sqrt(a.piece_area(p));
-        for (int k = 0; k < Dim; ++k) {
-          const double w =
-              a.piece_half_extent(p, k) +
-              s.gap_tolerance * size * compat::abs(a.piece_area_vector(p, k) / a.piece_area(p));
-          lo[k] = a.piece_centroid(p, k) - w;
-          hi[k] = a.piece_centroid(p, k) + w;
-        }
-        Index slot = o.piece_offsets(p);
-        const double lp = a.piece_area(p);
-        bins.for_each_candidate(lo, hi, [&](const Index q) {
-          Point<Dim> c;
-          const double area = piece_overlap<Dim>(a, p, b, q, s, c);
-          if (area > 0.0) {
-            o.sub_piece_a(slot) = p;
-            o.sub_piece_b(slot) = q;
-            o.sub_entry_a(slot) = a.piece_entry(p);
-            o.sub_entry_b(slot) = b.piece_entry(q);
-            o.sub_area(slot) = area;
-            for (int k = 0; k < Dim; ++k) {
-              o.sub_area_vector(slot, k) = area * a.piece_area_vector(p, k) / lp;
-              o.sub_centroid(slot, k) = c[k];
-            }
-            ++slot;
+  if (!staged) {
+    // Some piece had more overlaps than staging slots: fill in place, evaluating the
+    // candidates again in the same order (rare: the staging then grows for the next update).
+    Kokkos::parallel_for(
+        "chimera::overlap_fill", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
+          Point<Dim> lo, hi;
+          detail::piece_query_box<Dim>(a, p, s, lo, hi);
+          const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
+          if (!(pq.lp > 0.0)) {
+            return;
           }
-          return false;
+          Index slot = o.piece_offsets(p);
+          bins.for_each_candidate(lo, hi, [&](const Index q) {
+            Point<Dim> c;
+            const double area = detail::piece_overlap_of<Dim>(pq, a, b, q, s, c);
+            if (area > 0.0) {
+              o.sub_piece_b(slot) = q;
+              o.sub_area(slot) = area;
+              for (int k = 0; k < Dim; ++k) {
+                o.sub_centroid(slot, k) = c[k];
+              }
+              ++slot;
+            }
+            return false;
+          });
         });
-      });
-  // Side A: entries own contiguous pieces, pieces own contiguous sub-faces.
+  }
+  // Side A, per entry (entries own contiguous pieces, pieces own contiguous sub-faces): the
+  // staged overlaps into place with their entries and area vectors, the covered measure, and
+  // the side-B counts of the counting sort (integer atomics: order-independent).
+  const Index slots = o.stage_capacity;
   Kokkos::parallel_for(
       "chimera::overlap_entries_a", Policy(0, a.entry_count + 1), KOKKOS_LAMBDA(const Index i) {
         o.entry_offsets_a(i) = o.piece_offsets(a.entry_piece_offsets(i));
-        if (i < a.entry_count) {
-          double covered = 0.0;
-          for (Index t = o.piece_offsets(a.entry_piece_offsets(i));
-               t < o.piece_offsets(a.entry_piece_offsets(i + 1)); ++t) {
-            covered += o.sub_area(t);
-          }
-          o.covered_a(i) = covered;
+        if (i == a.entry_count) {
+          return;
         }
+        double covered = 0.0;
+        for (Index p = a.entry_piece_offsets(i); p < a.entry_piece_offsets(i + 1); ++p) {
+          const Index first = o.piece_offsets(p);
+          const Index n = o.piece_offsets(p + 1) - first;
+          const double lp = a.piece_area(p);
+          for (Index u = 0; u < n; ++u) {
+            const Index t = first + u;
+            if (staged) {
+              const Index from = p * slots + u;
+              o.sub_piece_b(t) = o.stage_piece_b(from);
+              o.sub_area(t) = o.stage_area(from);
+              for (int k = 0; k < Dim; ++k) {
+                o.sub_centroid(t, k) = o.stage_centroid(from, k);
+              }
+            }
+            const double area = o.sub_area(t);
+            const Index j = b.piece_entry(o.sub_piece_b(t));
+            o.sub_piece_a(t) = p;
+            o.sub_entry_a(t) = i;
+            o.sub_entry_b(t) = j;
+            for (int k = 0; k < Dim; ++k) {
+              o.sub_area_vector(t, k) = area * a.piece_area_vector(p, k) / lp;
+            }
+            covered += area;
+            Kokkos::atomic_add(&o.count_b(j), Index(1));
+          }
+        }
+        o.covered_a(i) = covered;
       });
+  if (!staged) {
+    // Grow the staging to capacity_factor x the largest count of this update.
+    Index largest = 0;
+    Kokkos::parallel_reduce(
+        "chimera::overlap_largest_count", Policy(0, np),
+        KOKKOS_LAMBDA(const Index p, Index& m) {
+          const Index n = o.piece_offsets(p + 1) - o.piece_offsets(p);
+          m = m > n ? m : n;
+        },
+        Kokkos::Max<Index>(largest));
+    Kokkos::deep_copy(Kokkos::subview(overlap.piece_offsets, np + 1), Index(0));
+    detail::allocate_staging(
+        overlap, np,
+        static_cast<Index>(settings.capacity_factor * static_cast<double>(largest)) + 1);
+    grew = true;
+  }
   // Side B: counting sort of the sub-faces by side-B entry, each entry's list sorted.
-  Kokkos::deep_copy(o.cursor_b, 0);
-  Kokkos::parallel_for(
-      "chimera::overlap_count_b", Policy(0, total), KOKKOS_LAMBDA(const Index t) {
-        Kokkos::atomic_add(&o.cursor_b(o.sub_entry_b(t)), Index(1));
-      });
   const Index nb = b.entry_count;
   Kokkos::parallel_scan(
       "chimera::overlap_offsets_b", Policy(0, nb),
       KOKKOS_LAMBDA(const Index j, Index& sum, const bool final) {
-        const Index count = o.cursor_b(j);
+        const Index count = o.count_b(j);
         if (final) {
           o.entry_offsets_b(j) = sum;
         }
@@ -332,7 +475,6 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   if (nb == 0) {
     Kokkos::deep_copy(o.entry_offsets_b, 0);
   }
-  Kokkos::deep_copy(o.cursor_b, 0);
   Kokkos::parallel_for(
       "chimera::overlap_fill_b", Policy(0, total), KOKKOS_LAMBDA(const Index t) {
         const Index j = o.sub_entry_b(t);
@@ -355,6 +497,9 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
           covered += o.sub_area(o.by_b(u));
         }
         o.covered_b(j) = covered;
+        // Cleared for the next update (saves two fills per update).
+        o.count_b(j) = 0;
+        o.cursor_b(j) = 0;
       });
   return grew;
 }

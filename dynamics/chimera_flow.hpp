@@ -77,6 +77,7 @@ class ChimeraFlow {
     }
     for (auto& s : m_solvers) s->start_step();
     m_interface_reports.resize(m_interfaces.size());
+    m_coverage_current.assign(m_interfaces.size(), false);
     update_geometry();
     // The initial state is the same on both sides; the fringes take their donors' values at
     // once so that the first residual sees a consistent field.
@@ -118,9 +119,19 @@ class ChimeraFlow {
   ///        fringes, donors) for the current coordinates.
   void update_geometry() {
     for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
-      const auto& xa = m_solvers[m_sides[i][0]]->device_mesh().coordinates;
-      const auto& xb = m_solvers[m_sides[i][1]]->device_mesh().coordinates;
-      m_interface_reports[i] = chimera::update_interface_overlap(m_interfaces[i], xa, xb);
+      const Solver& a = *m_solvers[m_sides[i][0]];
+      const Solver& b = *m_solvers[m_sides[i][1]];
+      // A grid without motion never changes its coordinates (only move_grid() does, and it
+      // needs enable_grid_motion()), so its side keeps the geometry (and side B the bins) of
+      // the build. The coverage is measured when a report is read (report()), not after every
+      // stage's update.
+      chimera::OverlapUpdate what;
+      what.side_a_moved = a.grid_moving();
+      what.side_b_moved = b.grid_moving();
+      what.coverage = false;
+      m_interface_reports[i] = chimera::update_interface_overlap(
+          m_interfaces[i], a.device_mesh().coordinates, b.device_mesh().coordinates, what);
+      m_coverage_current[i] = false;
     }
     if (m_overset) {
       const auto reports =
@@ -241,7 +252,19 @@ class ChimeraFlow {
 
   /// \brief What the Chimera layer did in the last step; `defect_sum` is the sum over the
   ///        couplings since reset_defects() of |defect| (mass, momentum..., energy).
-  chimera::ChimeraStepReport report() const {
+  ///        The interfaces' coverage is measured here, once per overlap update that a report
+  ///        reads (a reduction and a host copy each).
+  chimera::ChimeraStepReport report() {
+    for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
+      if (m_coverage_current[i]) continue;
+      const chimera::InterfaceReport c = chimera::interface_coverage(m_interfaces[i]);
+      chimera::InterfaceReport& r = m_interface_reports[i];
+      r.coverage_a = c.coverage_a;
+      r.coverage_b = c.coverage_b;
+      r.unpartnered_a = c.unpartnered_a;
+      r.unpartnered_b = c.unpartnered_b;
+      m_coverage_current[i] = true;
+    }
     chimera::ChimeraStepReport r;
     r.interfaces = m_interface_reports;
     r.overset_grids = m_overset_reports;
@@ -355,6 +378,7 @@ class ChimeraFlow {
   std::unique_ptr<chimera::OversetAssembly<Dim, ExecSpace>> m_overset;
   std::array<std::size_t, 2> m_overset_grids{};
   std::vector<chimera::InterfaceReport> m_interface_reports;
+  std::vector<bool> m_coverage_current;  ///< coverage of m_interface_reports[i] measured
   std::vector<chimera::OversetGridReport> m_overset_reports;
   std::array<double, 5> m_defect_sum{};
   bool m_measure = true;
