@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace redyn;
@@ -140,4 +141,48 @@ TEST_CASE("a frozen limiter keeps its values while the state changes", "[unit]")
   solver.freeze_limiter(false);
   solver.step_local(0.5);
   CHECK(host(solver.workspace().limiter) != frozen);
+}
+
+TEMPLATE_LIST_TEST_CASE(
+    "Newton-Krylov steps with van Albada and uniform relaxation give the same bits on every "
+    "backend",
+    "[unit]", redyn::EnabledExecutionSpaces) {
+  // The transonic NACA 0012 settings of cases/naca0012_m08.yaml on a small O-grid: the FGMRES
+  // dot products, the relaxation factor (a minimum over nodes) and the edge limiter must not
+  // depend on the backend or the thread count. The first steps from the impulsive start are
+  // relaxed (factor < 1), so that path is exercised too.
+  const std::string spec =
+      "naca(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4,farfield_radius=15)";
+  const mesh::PreparedZone zone = prepared(spec);
+  dynamics::FlowCase c;
+  c.source = "test";
+  c.freestream.mach = 0.8;
+  c.freestream.alpha_deg = 1.25;
+  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
+  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
+  c.loads.patches = {"wall"};
+  c.numerics.order = 2;
+  c.numerics.limiter = dynamics::NumericsSettings::Limiter::VanAlbada;
+  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
+  c.time.implicit_sweeps = 2;
+  c.time.krylov_iterations = 10;
+  c.time.relaxation = dynamics::TimeSettings::Relaxation::Uniform;
+  const auto run = [&](auto space) {
+    using Space = decltype(space);
+    dynamics::FlowSolver<2, Space, kernels::RoeFlux> solver(c, zone, kernels::RoeFlux{});
+    double smallest_factor = 1.0;
+    for (int s = 0; s < 6; ++s) {
+      smallest_factor =
+          std::min(smallest_factor, solver.step_implicit(50.0 + 100.0 * s).relaxation);
+    }
+    CHECK(smallest_factor < 1.0);
+    const auto h =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.workspace().conservative);
+    return std::vector<double>(h.data(), h.data() + h.size());
+  };
+  const std::vector<double> reference =
+      run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>());
+  const std::vector<double> here = run(TestType());
+  REQUIRE(reference.size() == here.size());
+  CHECK(std::memcmp(reference.data(), here.data(), here.size() * sizeof(double)) == 0);
 }
