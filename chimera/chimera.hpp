@@ -10,4 +10,5 @@
 #include "chimera/interface_coupling.hpp"
 #include "chimera/overset_assembly.hpp"
 #include "chimera/partner_weights.hpp"
+#include "chimera/shared_wall_loads.hpp"
 #include "chimera/sliding_interface_flux.hpp"

@@ -46,6 +46,10 @@ struct OverlapSettings {
   double gap_tolerance = 0.5;
   /// Smallest -n_p . n_q of the unit outward normals (0.5: at most 60 degrees from opposite).
   double min_normal_opposition = 0.5;
+  /// -1: an interface, where the two sides' outward normals oppose (the test above); +1: two
+  /// discretisations of one surface seen from the same side (a wall that two overlapping grids
+  /// both hold), where they agree: the test is then n_p . n_q >= min_normal_opposition.
+  double normal_sign = -1.0;
   /// Overlaps below this fraction of p's measure are dropped (pieces that only touch).
   double min_relative_overlap = 1e-10;
   /// Sub-face capacity as a multiple of the largest count seen (reallocation only beyond it).
@@ -106,7 +110,7 @@ KOKKOS_INLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, const 
   for (int k = 0; k < Dim; ++k) {
     nq[k] = b.piece_area_vector(q, k) / lq;
   }
-  if (-dot(np, nq) < s.min_normal_opposition) {
+  if (s.normal_sign * dot(np, nq) < s.min_normal_opposition) {
     return 0.0;
   }
   if (compat::abs(dot(cq - cp, np)) > s.gap_tolerance * size) {

@@ -74,6 +74,7 @@ class ChimeraFlow {
       for (int k = 0; k < 2; ++k) {
         m_solvers[m_overset_grids[k]]->set_blanking(m_overset->grids[k].status);
       }
+      build_shared_walls(zones);
     }
     for (auto& s : m_solvers) s->start_step();
     m_interface_reports.resize(m_interfaces.size());
@@ -138,8 +139,57 @@ class ChimeraFlow {
           chimera::assemble_overset(*m_overset, m_solvers[m_overset_grids[0]]->device_mesh(),
                                     m_solvers[m_overset_grids[1]]->device_mesh());
       m_overset_reports.assign(reports.begin(), reports.end());
+      const Solver& a = *m_solvers[m_overset_grids[0]];
+      const Solver& b = *m_solvers[m_overset_grids[1]];
+      if (!m_shared_walls.empty() && (a.grid_moving() || b.grid_moving())) {
+        chimera::OverlapUpdate what;
+        what.side_a_moved = a.grid_moving();
+        what.side_b_moved = b.grid_moving();
+        what.coverage = false;
+        for (auto& w : m_shared_walls) {
+          chimera::update_interface_overlap(w.overlap, a.device_mesh().coordinates,
+                                            b.device_mesh().coordinates, what);
+        }
+        share_wall_loads();
+      }
     }
   }
+
+  /// \brief Overlapping grids whose load patches overlap each other (a wall split between
+  ///        them): every such pair becomes a SharedWall, and both grids' wall loads are weighted
+  ///        so that the common piece counts once (chimera/shared_wall_loads.hpp).
+  void build_shared_walls(const std::vector<mesh::PreparedZone>& zones) {
+    const std::size_t g0 = m_overset_grids[0], g1 = m_overset_grids[1];
+    Solver& a = *m_solvers[g0];
+    Solver& b = *m_solvers[g1];
+    for (const std::string& pa : a.load_patches()) {
+      for (const std::string& pb : b.load_patches()) {
+        auto w = chimera::build_shared_wall<Dim, ExecSpace>("shared_wall::" + pa + "::" + pb,
+                                                            zones[g0], a.device_mesh(), pa,
+                                                            zones[g1], b.device_mesh(), pb);
+        if (chimera::walls_overlap(w)) m_shared_walls.push_back(std::move(w));
+      }
+    }
+    if (m_shared_walls.empty()) return;
+    for (int k = 0; k < 2; ++k) {
+      m_load_weights[k] = Kokkos::View<double*, Memory>(
+          "chimera::load_weight",
+          m_solvers[m_overset_grids[k]]->device_mesh().boundary_entry_count);
+      m_solvers[m_overset_grids[k]]->set_load_weights(m_load_weights[k]);
+    }
+    share_wall_loads();
+  }
+
+  /// \brief Load weights from the current overlaps of the shared walls: 1, less half the
+  ///        covered fraction of each wall entry.
+  void share_wall_loads() {
+    for (auto& weight : m_load_weights) Kokkos::deep_copy(weight, 1.0);
+    for (const auto& w : m_shared_walls) {
+      chimera::subtract_shared_wall_shares(w, m_load_weights[0], m_load_weights[1]);
+    }
+  }
+  /// \brief The wall patch pairs that overlap (empty unless an overset pair splits a wall).
+  std::size_t shared_wall_count() const { return m_shared_walls.size(); }
 
   /// \brief Conservative interfaces: adds their fluxes to both grids' residuals (after every
   ///        grid's evaluate_residual of the stage, primitives current).
@@ -377,6 +427,8 @@ class ChimeraFlow {
   std::vector<std::array<chimera::SideMotion, 2>> m_side_motions;
   std::unique_ptr<chimera::OversetAssembly<Dim, ExecSpace>> m_overset;
   std::array<std::size_t, 2> m_overset_grids{};
+  std::vector<chimera::SharedWall<Dim, ExecSpace>> m_shared_walls;
+  std::array<Kokkos::View<double*, Memory>, 2> m_load_weights;
   std::vector<chimera::InterfaceReport> m_interface_reports;
   std::vector<bool> m_coverage_current;  ///< coverage of m_interface_reports[i] measured
   std::vector<chimera::OversetGridReport> m_overset_reports;

@@ -551,8 +551,15 @@ class FlowSolver {
   /// \brief Pressure force and moment over the load patches (primitives must be current).
   kernels::Wrench loads() const {
     return kernels::integrate_wall_loads(m_mesh, m_work, m_load_ranges, m_freestream.p,
-                                         m_moment_point, m_load_sum);
+                                         m_moment_point, m_load_sum, m_load_weight);
   }
+  /// \brief Per boundary entry, the share of the loads integral (empty: 1 everywhere); set by
+  ///        a Chimera driver whose overlapping grids both hold a piece of one wall.
+  void set_load_weights(const Kokkos::View<double*, typename ExecSpace::memory_space>& weight) {
+    m_load_weight = weight;
+  }
+  /// \brief Names of the patches whose loads are integrated (case `loads.patches`).
+  const std::vector<std::string>& load_patches() const { return m_load_patches; }
 
   /// \brief Node primitives on the host (for output).
   std::vector<std::array<double, nvar>> primitives_on_host() const {
@@ -633,7 +640,10 @@ class FlowSolver {
                                     patches[p].name) != m_case.loads.patches.end();
       const bool default_wall = !m_case.loads.none && m_case.loads.patches.empty() &&
                                 it->second.kind == BoundarySettings::Kind::SlipWall;
-      if (!m_case.loads.none && (listed || default_wall)) m_load_ranges.push_back({c.begin, c.end});
+      if (!m_case.loads.none && (listed || default_wall)) {
+        m_load_ranges.push_back({c.begin, c.end});
+        m_load_patches.push_back(patches[p].name);
+      }
     }
     for (const auto& [name, settings] : m_case.boundaries) {
       (void)settings;
@@ -883,6 +893,8 @@ class FlowSolver {
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;
   std::vector<kernels::PatchCondition<Dim>> m_patches;
   std::vector<std::array<Index, 2>> m_load_ranges;
+  std::vector<std::string> m_load_patches;  ///< names of m_load_ranges' patches
+  Kokkos::View<const double*, typename ExecSpace::memory_space> m_load_weight;
   double m_time = 0.0;
   std::array<double, 3> m_moment_point{};
   bool m_moving = false;

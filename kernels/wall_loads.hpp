@@ -19,13 +19,16 @@ struct Wrench {
 
 /// \brief Integrates (p - p_ref) n over the boundary entries [begin, end) of each listed range
 ///        (p_ref = free-stream pressure: the same total on a closed body, less round-off) and
-///        its moment about `point`. Deterministic (block sums in index order).
+///        its moment about `point`. Deterministic (block sums in index order). `weight`, when
+///        not empty, scales each boundary entry's share (overlapping grids whose walls cover
+///        the same surface count each half there; see chimera/shared_wall_loads.hpp).
 template <int Dim, class ExecSpace>
-Wrench integrate_wall_loads(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
-                            const FlowWorkspace<Dim, ExecSpace>& w,
-                            const std::vector<std::array<Index, 2>>& ranges,
-                            double reference_pressure, const std::array<double, 3>& point,
-                            const DeterministicSum<6, ExecSpace>& sum) {
+Wrench integrate_wall_loads(
+    const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const FlowWorkspace<Dim, ExecSpace>& w,
+    const std::vector<std::array<Index, 2>>& ranges, double reference_pressure,
+    const std::array<double, 3>& point, const DeterministicSum<6, ExecSpace>& sum,
+    const Kokkos::View<const double*, typename ExecSpace::memory_space>& weight = {}) {
+  const bool weighted = weight.extent(0) > 0;
   const auto nodes = mesh.boundary_nodes;
   const auto normals = mesh.boundary_normals;
   const auto x = mesh.coordinates;
@@ -36,7 +39,7 @@ Wrench integrate_wall_loads(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     const auto part = sum(
         "kernels::wall_loads", begin, end, KOKKOS_LAMBDA(const Index b, double(&out)[6]) {
           const Index i = nodes(b);
-          const double dp = prim(i, Dim + 1) - reference_pressure;
+          const double dp = (prim(i, Dim + 1) - reference_pressure) * (weighted ? weight(b) : 1.0);
           double f[3] = {dp * normals(b, 0), dp * normals(b, 1), 0.0};
           double r[3] = {x(i, 0) - x0, x(i, 1) - y0, 0.0};
           if constexpr (Dim == 3) {
