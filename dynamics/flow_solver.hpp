@@ -331,6 +331,13 @@ class FlowSolver {
       for (int j = 0; j <= m; ++j) m_krylov_v.emplace_back("flow::krylov_v", n);
       for (int j = 0; j < m; ++j) m_krylov_z.emplace_back("flow::krylov_z", n);
       m_krylov_r0 = StateView("flow::krylov_r0", n);
+      // The small dense arrays of the least-squares problem, sized once (no host allocation
+      // in the time loop).
+      m_krylov_h.assign(static_cast<std::size_t>(m + 1) * m, 0.0);
+      m_krylov_g.assign(m + 1, 0.0);
+      m_krylov_cs.assign(m, 0.0);
+      m_krylov_sn.assign(m, 0.0);
+      m_krylov_y.assign(m, 0.0);
     }
     prepare_implicit_blocks(false, true);
     Kokkos::deep_copy(m_krylov_r0, m_work.residual);
@@ -340,8 +347,15 @@ class FlowSolver {
     if (!(beta > 0.0)) return finish_newton_krylov(report, false);
     scale_into(m_krylov_v[0], m_krylov_r0, -1.0 / beta);
     const double u_norm = std::sqrt(dot(m_work.stage_start, m_work.stage_start));
-    std::vector<std::vector<double>> h(m + 1, std::vector<double>(m, 0.0));
-    std::vector<double> g(m + 1, 0.0), cs(m, 0.0), sn(m, 0.0);
+    std::fill(m_krylov_h.begin(), m_krylov_h.end(), 0.0);
+    std::fill(m_krylov_g.begin(), m_krylov_g.end(), 0.0);
+    std::vector<double>& g = m_krylov_g;
+    std::vector<double>& cs = m_krylov_cs;
+    std::vector<double>& sn = m_krylov_sn;
+    // H(i, j), (m + 1) x m, row-major.
+    const auto h = [&](int i, int j) -> double& {
+      return m_krylov_h[static_cast<std::size_t>(i) * m + j];
+    };
     g[0] = beta;
     int k = 0;
     for (int j = 0; j < m; ++j) {
@@ -351,21 +365,21 @@ class FlowSolver {
       Kokkos::deep_copy(m_krylov_z[j], m_implicit.correction);
       apply_newton_operator(m_krylov_z[j], m_krylov_v[j + 1], u_norm);
       for (int i = 0; i <= j; ++i) {
-        h[i][j] = dot(m_krylov_v[j + 1], m_krylov_v[i]);
-        axpy(m_krylov_v[j + 1], -h[i][j], m_krylov_v[i]);
+        h(i, j) = dot(m_krylov_v[j + 1], m_krylov_v[i]);
+        axpy(m_krylov_v[j + 1], -h(i, j), m_krylov_v[i]);
       }
-      h[j + 1][j] = std::sqrt(dot(m_krylov_v[j + 1], m_krylov_v[j + 1]));
+      h(j + 1, j) = std::sqrt(dot(m_krylov_v[j + 1], m_krylov_v[j + 1]));
       for (int i = 0; i < j; ++i) {
-        const double t = cs[i] * h[i][j] + sn[i] * h[i + 1][j];
-        h[i + 1][j] = -sn[i] * h[i][j] + cs[i] * h[i + 1][j];
-        h[i][j] = t;
+        const double t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);
+        h(i + 1, j) = -sn[i] * h(i, j) + cs[i] * h(i + 1, j);
+        h(i, j) = t;
       }
-      const double r = std::hypot(h[j][j], h[j + 1][j]);
-      cs[j] = r > 0.0 ? h[j][j] / r : 1.0;
-      sn[j] = r > 0.0 ? h[j + 1][j] / r : 0.0;
-      const double next = h[j + 1][j];
-      h[j][j] = r;
-      h[j + 1][j] = 0.0;
+      const double r = std::hypot(h(j, j), h(j + 1, j));
+      cs[j] = r > 0.0 ? h(j, j) / r : 1.0;
+      sn[j] = r > 0.0 ? h(j + 1, j) / r : 0.0;
+      const double next = h(j + 1, j);
+      h(j, j) = r;
+      h(j + 1, j) = 0.0;
       g[j + 1] = -sn[j] * g[j];
       g[j] = cs[j] * g[j];
       k = j + 1;
@@ -373,11 +387,11 @@ class FlowSolver {
       scale_into(m_krylov_v[j + 1], m_krylov_v[j + 1], 1.0 / next);
     }
     // y = H^-1 g (upper triangular k x k), dU = sum_j y_j z_j.
-    std::vector<double> y(k, 0.0);
+    std::vector<double>& y = m_krylov_y;
     for (int i = k - 1; i >= 0; --i) {
       double t = g[i];
-      for (int l = i + 1; l < k; ++l) t -= h[i][l] * y[l];
-      y[i] = h[i][i] != 0.0 ? t / h[i][i] : 0.0;
+      for (int l = i + 1; l < k; ++l) t -= h(i, l) * y[l];
+      y[i] = h(i, i) != 0.0 ? t / h(i, i) : 0.0;
     }
     Kokkos::deep_copy(m_implicit.correction, 0.0);
     for (int j = 0; j < k; ++j) axpy(m_implicit.correction, y[j], m_krylov_z[j]);
@@ -891,6 +905,7 @@ class FlowSolver {
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;
+  std::vector<double> m_krylov_h, m_krylov_g, m_krylov_cs, m_krylov_sn, m_krylov_y;
   std::vector<kernels::PatchCondition<Dim>> m_patches;
   std::vector<std::array<Index, 2>> m_load_ranges;
   std::vector<std::string> m_load_patches;  ///< names of m_load_ranges' patches
