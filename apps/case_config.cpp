@@ -122,6 +122,11 @@ constexpr std::array kInterfaceCouplings{
         "extrapolation", dynamics::InterfaceSettings::Coupling::Extrapolation},
     Choice<dynamics::InterfaceSettings::Coupling>{
         "conservative", dynamics::InterfaceSettings::Coupling::Conservative}};
+constexpr std::array kPartnerStates{
+    Choice<dynamics::InterfaceSettings::PartnerStates>{
+        "nodal", dynamics::InterfaceSettings::PartnerStates::Nodal},
+    Choice<dynamics::InterfaceSettings::PartnerStates>{
+        "gradient", dynamics::InterfaceSettings::PartnerStates::Gradient}};
 constexpr std::array kInnerJacobians{Choice<bool>{"frozen", false}, Choice<bool>{"updated", true}};
 constexpr std::array kProgress{
     Choice<OutputSettings::Progress>{"auto", OutputSettings::Progress::Auto},
@@ -149,8 +154,8 @@ constexpr std::array<std::string_view, 15> kTopKeys{
     "time", "loads", "output",   "body", "motion",     "grids",   "chimera"};
 constexpr std::array<std::string_view, 4> kGridKeys{"name", "mesh", "motion", "boundaries"};
 constexpr std::array<std::string_view, 2> kChimeraKeys{"interfaces", "overset"};
-constexpr std::array<std::string_view, 6> kInterfaceKeys{
-    "name", "a", "b", "coupling", "gap_tolerance", "normal_opposition"};
+constexpr std::array<std::string_view, 7> kInterfaceKeys{
+    "name", "a", "b", "coupling", "partner_states", "gap_tolerance", "normal_opposition"};
 constexpr std::array<std::string_view, 2> kInterfaceSideKeys{"grid", "patch"};
 constexpr std::array<std::string_view, 4> kOversetKeys{"grids", "hole_offset", "fringe_donors",
                                                        "max_walk_steps"};
@@ -873,6 +878,12 @@ void CaseReader::read_chimera(const Section& s, FlowCase& flow_case) const {
         fail_key(i.mark, i.path, "both sides are on grid '" + settings.grid_a + "'");
       }
       read(i, "coupling", settings.coupling, kInterfaceCouplings);
+      read(i, "partner_states", settings.partner_states, kPartnerStates);
+      if (settings.partner_states != dynamics::InterfaceSettings::PartnerStates::Nodal &&
+          settings.coupling != dynamics::InterfaceSettings::Coupling::Extrapolation) {
+        fail_at(*i.find("partner_states"),
+                "partner states are those of eq. (1): only for 'coupling: extrapolation'");
+      }
       read(i, "gap_tolerance", settings.gap_tolerance, kPositive);
       read(i, "normal_opposition", settings.min_normal_opposition, kFraction);
       chimera.interfaces.push_back(settings);
@@ -1509,6 +1520,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
                  ", patch: " + yaml_string(i.patch_a) + "}, b: {grid: " + yaml_string(i.grid_b) +
                  ", patch: " + yaml_string(i.patch_b) +
                  "}, coupling: " + std::string(name_of(kInterfaceCouplings, i.coupling)) +
+                 ", partner_states: " + std::string(name_of(kPartnerStates, i.partner_states)) +
                  ", gap_tolerance: " + format_double(i.gap_tolerance) +
                  ", normal_opposition: " + format_double(i.min_normal_opposition) + "}");
       }

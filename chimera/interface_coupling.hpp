@@ -16,12 +16,105 @@
 /// formula is not conservative; the defect is measured and reported (see
 /// sliding_interface_flux.hpp for the conservative alternative). Entries without partners keep
 /// their extrapolated state and are counted.
+///
+/// Option (PartnerStates::Gradient, the case key `partner_states: gradient`; not the paper's):
+/// each partner's state is first carried to the receiving point with its grid's limited
+/// gradient of the primitive variables, W_j -> C(P_j + phi_j o (G_j . (x_i - x_j))), P_j the
+/// primitives of W_j, C() the conservative state; for side B symmetrically. A carried state
+/// whose density or pressure would not be positive (or is NaN) is replaced by the uncorrected
+/// W_j, and a partner at exactly the receiving point (x_i == x_j bit for bit) gives W_j itself,
+/// so matching points get eq. (1) bit for bit. A linear field with exact gradients is kept
+/// exactly on displaced points, which eq. (1) with nodal states does not do.
 
 #include "chimera/common_surface_interface.hpp"
+#include "kernels/gas.hpp"
 
 namespace redyn::chimera {
 
+/// \brief Which partner states eq. (1) averages (the interface's `partner_states`).
+enum class PartnerStates {
+  Nodal,     ///< W_j at the partner's own point x_j: the seed paper's eq. (1) (default)
+  Gradient,  ///< W_j carried to the receiving point with the partner's limited gradient
+};
+
+/// \brief What PartnerStates::Gradient needs: per side the gradients of the primitive
+///        variables (View (nodes, Dim+2, Dim)) and the limiter factors (View (nodes, Dim+2)) of
+///        the solver's last residual evaluation, and the gas. An empty gradient View for a
+///        side (first-order run: no gradients) leaves that side's partner states uncorrected.
+template <int Dim, class ExecSpace>
+struct PartnerGradients {
+  using Memory = typename ExecSpace::memory_space;
+  Kokkos::View<const double * [Dim + 2][Dim], Memory> gradient_a, gradient_b;
+  Kokkos::View<const double * [Dim + 2], Memory> limiter_a, limiter_b;
+  kernels::IdealGas gas;
+};
+
 namespace detail {
+
+/// \brief The conservative state of node `j` (state View `w`, coordinates `x`) carried to the
+///        point `xi` with the limited primitive gradient `phi o grad` of node j:
+///        C(P_j + phi_j o (G_j . (xi - x_j))). Without gradients (`use_gradient` false), at
+///        xi == x_j, or when the carried density or pressure would not be positive, W_j as it is.
+template <int Dim, class StateView, class GradientView, class LimiterView, class CoordinateView>
+KOKKOS_INLINE_FUNCTION void carried_partner_state(const StateView& w, const GradientView& grad,
+                                                  const LimiterView& phi, const CoordinateView& x,
+                                                  const Index j, const double (&xi)[Dim],
+                                                  const bool use_gradient,
+                                                  const kernels::IdealGas& gas,
+                                                  double (&out)[Dim + 2]) {
+  constexpr int nvar = Dim + 2;
+  for (int k = 0; k < nvar; ++k) {
+    out[k] = w(j, k);
+  }
+  if (!use_gradient) {
+    return;
+  }
+  double dx[Dim];
+  bool displaced = false;
+  for (int d = 0; d < Dim; ++d) {
+    dx[d] = xi[d] - x(j, d);
+    displaced = displaced || dx[d] != 0.0;
+  }
+  if (!displaced) {
+    return;
+  }
+  kernels::Conservative<Dim> q;
+  q.rho = out[0];
+  for (int d = 0; d < Dim; ++d) {
+    q.m[d] = out[1 + d];
+  }
+  q.E = out[nvar - 1];
+  const kernels::Primitive<Dim> p = kernels::to_primitive(q, gas);
+  double pv[nvar];
+  pv[0] = p.rho;
+  for (int d = 0; d < Dim; ++d) {
+    pv[1 + d] = p.u[d];
+  }
+  pv[nvar - 1] = p.p;
+  for (int v = 0; v < nvar; ++v) {
+    double increment = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      increment += grad(j, v, d) * dx[d];
+    }
+    pv[v] += phi(j, v) * increment;
+  }
+  if (!(pv[0] > 0.0 && pv[nvar - 1] > 0.0)) {
+    return;  // not positive (or NaN): the uncorrected state
+  }
+  kernels::Primitive<Dim> carried;
+  carried.rho = pv[0];
+  for (int d = 0; d < Dim; ++d) {
+    carried.u[d] = pv[1 + d];
+  }
+  carried.p = pv[nvar - 1];
+  const kernels::Conservative<Dim> c = kernels::to_conservative(carried, gas);
+  out[0] = c.rho;
+  for (int d = 0; d < Dim; ++d) {
+    out[1 + d] = c.m[d];
+  }
+  out[nvar - 1] = c.E;
+}
+
 /// sum over both sides' interface nodes of W V (deterministic).
 template <int Dim, class ExecSpace, class VolumeView, class StateView>
 std::array<double, Dim + 2> interface_totals(const CommonSurfaceInterface<Dim, ExecSpace>& c,
@@ -44,18 +137,13 @@ std::array<double, Dim + 2> interface_totals(const CommonSurfaceInterface<Dim, E
 }
 }  // namespace detail
 
-/// \brief Couples the conservative states `w_a` (grid A, View (nodes, Dim+2)) and `w_b` by
-///        eq. (1) after a Runge-Kutta stage, in place. The overlap must be current
-///        (update_interface_overlap after the last motion). Returns the interface report with
-///        the conserved totals over both sides' interface nodes before and after; with
-///        `measure` false those two reductions (and their host copies) are skipped and the
-///        totals and the defect are reported as 0 (the driver measures on history steps only).
+namespace detail {
+/// eq. (1) with nodal partner states (`gradients` null) or carried ones.
 template <int Dim, class ExecSpace, class StateView>
-InterfaceReport couple_interface(CommonSurfaceInterface<Dim, ExecSpace>& c,
-                                 const mesh::DeviceMesh<Dim, ExecSpace>& mesh_a,
-                                 const StateView& w_a,
-                                 const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b,
-                                 const StateView& w_b, bool measure = true) {
+InterfaceReport couple_interface_states(
+    CommonSurfaceInterface<Dim, ExecSpace>& c, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_a,
+    const StateView& w_a, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b, const StateView& w_b,
+    const PartnerGradients<Dim, ExecSpace>* gradients, bool measure) {
   compat::ScopedRegion region("chimera::couple_interface");
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   constexpr int nvar = Dim + 2;
@@ -72,49 +160,113 @@ InterfaceReport couple_interface(CommonSurfaceInterface<Dim, ExecSpace>& c,
   if (measure) {
     before = detail::interface_totals(c, "chimera::interface_totals_before", va, w_a, vb, w_b);
   }
-  Kokkos::parallel_for(
-      "chimera::interface_coupling", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
-        double num[nvar];
-        if (e < na) {
-          const Index node = a.entry_nodes(e);
-          double den = va(node);
-          for (int k = 0; k < nvar; ++k) {
-            num[k] = w_a(node, k) * den;
-          }
-          for (Index s = o.entry_offsets_a(e); s < o.entry_offsets_a(e + 1); ++s) {
-            const Index j = o.sub_entry_b(s);
-            const Index nj = b.entry_nodes(j);
-            const double weight = o.sub_area(s) / b.entry_measure(j) * vb(nj);
+  if (gradients == nullptr) {
+    Kokkos::parallel_for(
+        "chimera::interface_coupling", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
+          double num[nvar];
+          if (e < na) {
+            const Index node = a.entry_nodes(e);
+            double den = va(node);
             for (int k = 0; k < nvar; ++k) {
-              num[k] += weight * w_b(nj, k);
+              num[k] = w_a(node, k) * den;
             }
-            den += weight;
-          }
-          for (int k = 0; k < nvar; ++k) {
-            state_a(e, k) = num[k] / den;
-          }
-        } else {
-          const Index j = e - na;
-          const Index node = b.entry_nodes(j);
-          double den = vb(node);
-          for (int k = 0; k < nvar; ++k) {
-            num[k] = w_b(node, k) * den;
-          }
-          for (Index t = o.entry_offsets_b(j); t < o.entry_offsets_b(j + 1); ++t) {
-            const Index s = o.by_b(t);
-            const Index i = o.sub_entry_a(s);
-            const Index ni = a.entry_nodes(i);
-            const double weight = o.sub_area(s) / a.entry_measure(i) * va(ni);
+            for (Index s = o.entry_offsets_a(e); s < o.entry_offsets_a(e + 1); ++s) {
+              const Index j = o.sub_entry_b(s);
+              const Index nj = b.entry_nodes(j);
+              const double weight = o.sub_area(s) / b.entry_measure(j) * vb(nj);
+              for (int k = 0; k < nvar; ++k) {
+                num[k] += weight * w_b(nj, k);
+              }
+              den += weight;
+            }
             for (int k = 0; k < nvar; ++k) {
-              num[k] += weight * w_a(ni, k);
+              state_a(e, k) = num[k] / den;
             }
-            den += weight;
+          } else {
+            const Index j = e - na;
+            const Index node = b.entry_nodes(j);
+            double den = vb(node);
+            for (int k = 0; k < nvar; ++k) {
+              num[k] = w_b(node, k) * den;
+            }
+            for (Index t = o.entry_offsets_b(j); t < o.entry_offsets_b(j + 1); ++t) {
+              const Index s = o.by_b(t);
+              const Index i = o.sub_entry_a(s);
+              const Index ni = a.entry_nodes(i);
+              const double weight = o.sub_area(s) / a.entry_measure(i) * va(ni);
+              for (int k = 0; k < nvar; ++k) {
+                num[k] += weight * w_a(ni, k);
+              }
+              den += weight;
+            }
+            for (int k = 0; k < nvar; ++k) {
+              state_b(j, k) = num[k] / den;
+            }
           }
-          for (int k = 0; k < nvar; ++k) {
-            state_b(j, k) = num[k] / den;
+        });
+  } else {
+    // Partner states carried to the receiving point (PartnerStates::Gradient).
+    const auto xa = mesh_a.coordinates;
+    const auto xb = mesh_b.coordinates;
+    const auto ga = gradients->gradient_a;
+    const auto gb = gradients->gradient_b;
+    const auto pa = gradients->limiter_a;
+    const auto pb = gradients->limiter_b;
+    const bool use_a = ga.extent(0) > 0 && pa.extent(0) > 0;
+    const bool use_b = gb.extent(0) > 0 && pb.extent(0) > 0;
+    const kernels::IdealGas gas = gradients->gas;
+    Kokkos::parallel_for(
+        "chimera::interface_coupling_carried", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
+          double num[nvar], partner[nvar], xi[Dim];
+          if (e < na) {
+            const Index node = a.entry_nodes(e);
+            for (int d = 0; d < Dim; ++d) {
+              xi[d] = xa(node, d);
+            }
+            double den = va(node);
+            for (int k = 0; k < nvar; ++k) {
+              num[k] = w_a(node, k) * den;
+            }
+            for (Index s = o.entry_offsets_a(e); s < o.entry_offsets_a(e + 1); ++s) {
+              const Index j = o.sub_entry_b(s);
+              const Index nj = b.entry_nodes(j);
+              const double weight = o.sub_area(s) / b.entry_measure(j) * vb(nj);
+              carried_partner_state<Dim>(w_b, gb, pb, xb, nj, xi, use_b, gas, partner);
+              for (int k = 0; k < nvar; ++k) {
+                num[k] += weight * partner[k];
+              }
+              den += weight;
+            }
+            for (int k = 0; k < nvar; ++k) {
+              state_a(e, k) = num[k] / den;
+            }
+          } else {
+            const Index j = e - na;
+            const Index node = b.entry_nodes(j);
+            for (int d = 0; d < Dim; ++d) {
+              xi[d] = xb(node, d);
+            }
+            double den = vb(node);
+            for (int k = 0; k < nvar; ++k) {
+              num[k] = w_b(node, k) * den;
+            }
+            for (Index t = o.entry_offsets_b(j); t < o.entry_offsets_b(j + 1); ++t) {
+              const Index s = o.by_b(t);
+              const Index i = o.sub_entry_a(s);
+              const Index ni = a.entry_nodes(i);
+              const double weight = o.sub_area(s) / a.entry_measure(i) * va(ni);
+              carried_partner_state<Dim>(w_a, ga, pa, xa, ni, xi, use_a, gas, partner);
+              for (int k = 0; k < nvar; ++k) {
+                num[k] += weight * partner[k];
+              }
+              den += weight;
+            }
+            for (int k = 0; k < nvar; ++k) {
+              state_b(j, k) = num[k] / den;
+            }
           }
-        }
-      });
+        });
+  }
   Kokkos::parallel_for(
       "chimera::interface_coupling_store", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
         if (e < na) {
@@ -144,6 +296,35 @@ InterfaceReport couple_interface(CommonSurfaceInterface<Dim, ExecSpace>& c,
     r.defect[k] = after[k] - before[k];
   }
   return r;
+}
+}  // namespace detail
+
+/// \brief Couples the conservative states `w_a` (grid A, View (nodes, Dim+2)) and `w_b` by
+///        eq. (1) after a Runge-Kutta stage, in place. The overlap must be current
+///        (update_interface_overlap after the last motion). Returns the interface report with
+///        the conserved totals over both sides' interface nodes before and after; with
+///        `measure` false those two reductions (and their host copies) are skipped and the
+///        totals and the defect are reported as 0 (the driver measures on history steps only).
+template <int Dim, class ExecSpace, class StateView>
+InterfaceReport couple_interface(CommonSurfaceInterface<Dim, ExecSpace>& c,
+                                 const mesh::DeviceMesh<Dim, ExecSpace>& mesh_a,
+                                 const StateView& w_a,
+                                 const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b,
+                                 const StateView& w_b, bool measure = true) {
+  return detail::couple_interface_states(
+      c, mesh_a, w_a, mesh_b, w_b, static_cast<const PartnerGradients<Dim, ExecSpace>*>(nullptr),
+      measure);
+}
+
+/// \brief couple_interface() with PartnerStates::Gradient: every partner's state carried to the
+///        receiving point with `gradients` before the average (see the file comment). For
+///        states only (not for the merges of R/V, 1/dt or D/V).
+template <int Dim, class ExecSpace, class StateView>
+InterfaceReport couple_interface(
+    CommonSurfaceInterface<Dim, ExecSpace>& c, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_a,
+    const StateView& w_a, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b, const StateView& w_b,
+    const PartnerGradients<Dim, ExecSpace>& gradients, bool measure = true) {
+  return detail::couple_interface_states(c, mesh_a, w_a, mesh_b, w_b, &gradients, measure);
 }
 
 }  // namespace redyn::chimera

@@ -293,9 +293,13 @@ struct GridSettings {
 ///        conservative sliding-interface fluxes.
 struct InterfaceSettings {
   enum class Coupling { Extrapolation, Conservative };
+  /// Partner states of eq. (1): nodal (the paper's) or carried to the receiving point with the
+  /// partner's limited primitive gradient (chimera::PartnerStates).
+  enum class PartnerStates { Nodal, Gradient };
   std::string name;
   std::string grid_a, patch_a, grid_b, patch_b;
   Coupling coupling = Coupling::Extrapolation;
+  PartnerStates partner_states = PartnerStates::Nodal;
   double gap_tolerance = 0.5;          ///< in piece sizes (chimera::OverlapSettings)
   double min_normal_opposition = 0.5;  ///< -n_a . n_b of partnering pieces
 

@@ -137,6 +137,10 @@ class FlowSolver {
         m_second_order ? kernels::ReconstructionOrder::Second : kernels::ReconstructionOrder::First;
   }
 
+  /// \brief Whether the workspace's gradients and limiter are those of the last residual
+  ///        evaluation (second order then; false before the first one and for first order).
+  bool gradients_current() const { return m_gradients_current; }
+
   /// \brief Keeps the current limiter values from now on (true) or recomputes them (false).
   void freeze_limiter(bool frozen) { m_limiter_frozen = frozen; }
 
@@ -144,6 +148,7 @@ class FlowSolver {
   ///        the previous ones.
   void evaluate_residual(double cfl, bool update_time_step = true) {
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
+    m_gradients_current = m_second_order;
     if (m_second_order) {
       if (m_limiter_frozen) {
         kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
@@ -870,6 +875,7 @@ class FlowSolver {
   kernels::FlowWorkspace<Dim, ExecSpace> m_work;
   Flux m_flux;
   bool m_second_order;
+  bool m_gradients_current = false;
   bool m_limiter_frozen = false;
   kernels::GradientOperator<Dim, ExecSpace> m_gradient;
   kernels::Limiter<Dim, ExecSpace> m_limiter;

@@ -922,6 +922,23 @@ TEST_CASE("Chimera cases: grids and chimera sections parse, resolve and round-tr
   CHECK(c.boundaries.empty());
   const FlowCase again = parse_case_text(resolved_case_yaml(c), "cases/two_grids.yaml");
   CHECK(again == c);
+  CHECK(i.partner_states == redyn::dynamics::InterfaceSettings::PartnerStates::Nodal);
+  CHECK_THAT(resolved_case_yaml(c), Catch::Contains("partner_states: nodal"));
+  // eq. (1) with partner states carried by their gradients: parsed, echoed, round-tripped.
+  std::string text = kChimeraCase;
+  const std::string from = "coupling: conservative";
+  text.replace(text.find(from), from.size(), "coupling: extrapolation, partner_states: gradient");
+  const FlowCase g = parse_case_text(text, "cases/two_grids.yaml");
+  REQUIRE(g.chimera.interfaces.size() == 1);
+  CHECK(g.chimera.interfaces[0].coupling ==
+        redyn::dynamics::InterfaceSettings::Coupling::Extrapolation);
+  CHECK(g.chimera.interfaces[0].partner_states ==
+        redyn::dynamics::InterfaceSettings::PartnerStates::Gradient);
+  const std::string echo = resolved_case_yaml(g);
+  CHECK_THAT(echo, Catch::Contains("partner_states: gradient"));
+  const FlowCase g_again = parse_case_text(echo, "cases/two_grids.yaml");
+  CHECK(g_again == g);
+  CHECK_FALSE(g_again == c);
 }
 
 TEST_CASE("Chimera cases: mistakes are named with their key and line") {
@@ -938,6 +955,15 @@ TEST_CASE("Chimera cases: mistakes are named with their key and line") {
   CHECK_THAT(chimera_error(replaced("coupling: conservative", "coupling: average")),
              Catch::Contains("chimera.interfaces[0].coupling") &&
                  Catch::Contains("extrapolation, conservative"));
+  CHECK_THAT(chimera_error(replaced("coupling: conservative",
+                                    "coupling: extrapolation, partner_states: linear")),
+             Catch::Contains("chimera.interfaces[0].partner_states") &&
+                 Catch::Contains("nodal, gradient") && Catch::Contains("cases/bad.yaml:10:"));
+  CHECK_THAT(chimera_error(replaced("coupling: conservative",
+                                    "coupling: conservative, partner_states: gradient")),
+             Catch::Contains("chimera.interfaces[0].partner_states") &&
+                 Catch::Contains("only for 'coupling: extrapolation'") &&
+                 Catch::Contains("cases/bad.yaml:10:"));
   CHECK_THAT(chimera_error(replaced("motion: body", "motion: rotating")),
              Catch::Contains("grids[0].motion") && Catch::Contains("fixed, body"));
   CHECK_THAT(chimera_error(replaced("name: background", "name: body")),

@@ -10,6 +10,7 @@
 #include "kernels/riemann/roe.hpp"
 
 #include <cstring>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
@@ -537,4 +538,220 @@ TEST_CASE("closure fluxes make the conservative interface free-stream preserving
   const auto [c_error, c_net] = uniform_closure_error(coincident, true, SideMotion{});
   CHECK(c_error <= 1e-13);
   CHECK(c_net <= 1e-14);
+}
+
+namespace {
+
+template <int Dim>
+using GradientView = Kokkos::View<double * [Dim + 2][Dim], Space::memory_space>;
+template <int Dim>
+using StateOf = Kokkos::View<double * [Dim + 2], Space::memory_space>;
+
+/// A field linear in space in the primitive variables: states (conservative), gradients (the
+/// exact constant ones) and limiter factors 1 on every node of `m`.
+template <int Dim>
+void linear_field(const redyn::mesh::DeviceMesh<Dim, Space>& m, const StateOf<Dim>& w,
+                  const GradientView<Dim>& g, const StateOf<Dim>& phi) {
+  constexpr int nvar = Dim + 2;
+  // P_v(x) = base_v + sum_d slope_vd x_d: rho, u, (w), p all positive on [0, 2] x [-0.1, 1.1]^2.
+  const double base[5] = {1.0, 0.3, 0.1, -0.2, 1.0};
+  const double slope[5][3] = {
+      {0.2, 0.1, -0.15}, {-0.1, 0.2, 0.05}, {0.05, -0.15, 0.1}, {0.1, 0.05, -0.2}, {0.1, 0.3, 0.2}};
+  const auto x = host(m.coordinates);
+  auto hw = Kokkos::create_mirror_view(w);
+  auto hg = Kokkos::create_mirror_view(g);
+  auto hp = Kokkos::create_mirror_view(phi);
+  const redyn::kernels::IdealGas gas;
+  for (Index n = 0; n < m.node_count; ++n) {
+    double p[nvar];
+    for (int v = 0; v < nvar; ++v) {
+      const int row = v == nvar - 1 ? 4 : v;
+      p[v] = base[row];
+      for (int d = 0; d < Dim; ++d) {
+        p[v] += slope[row][d] * x(n, d);
+        hg(n, v, d) = slope[row][d];
+      }
+      hp(n, v) = 1.0;
+    }
+    redyn::kernels::Primitive<Dim> q;
+    q.rho = p[0];
+    for (int d = 0; d < Dim; ++d) {
+      q.u[d] = p[1 + d];
+    }
+    q.p = p[nvar - 1];
+    const auto c = redyn::kernels::to_conservative(q, gas);
+    hw(n, 0) = c.rho;
+    for (int d = 0; d < Dim; ++d) {
+      hw(n, 1 + d) = c.m[d];
+    }
+    hw(n, nvar - 1) = c.E;
+  }
+  Kokkos::deep_copy(w, hw);
+  Kokkos::deep_copy(g, hg);
+  Kokkos::deep_copy(phi, hp);
+}
+
+/// Largest |W_after - W_before| over both sides' interface nodes, per variable relative to its
+/// largest |W_before| there.
+template <int Dim, class Host>
+double largest_change(const Pair<Dim>& p, const Host& a0, const StateOf<Dim>& wa, const Host& b0,
+                      const StateOf<Dim>& wb) {
+  const auto a1 = host(wa), b1 = host(wb);
+  const auto na = host(p.iface.side_a.entry_nodes), nb = host(p.iface.side_b.entry_nodes);
+  double scale[Dim + 2] = {}, change[Dim + 2] = {};
+  for (int k = 0; k < Dim + 2; ++k) {
+    for (Index e = 0; e < p.iface.side_a.entry_count; ++e) {
+      scale[k] = std::max(scale[k], std::abs(a0(na(e), k)));
+      change[k] = std::max(change[k], std::abs(a1(na(e), k) - a0(na(e), k)));
+    }
+    for (Index e = 0; e < p.iface.side_b.entry_count; ++e) {
+      scale[k] = std::max(scale[k], std::abs(b0(nb(e), k)));
+      change[k] = std::max(change[k], std::abs(b1(nb(e), k) - b0(nb(e), k)));
+    }
+  }
+  double worst = 0.0;
+  for (int k = 0; k < Dim + 2; ++k) {
+    worst = std::max(worst, change[k] / scale[k]);
+  }
+  return worst;
+}
+
+/// A linear field on both sides of a non-matching interface: with partner states carried by
+/// their (exact) gradients eq. (1) keeps every interface node's state; with nodal partner
+/// states (the paper's eq. (1)) it does not. Returns {carried, nodal} largest changes.
+template <int Dim>
+std::pair<double, double> linear_field_changes(Pair<Dim>& p) {
+  p.update();
+  StateOf<Dim> wa("wa", p.ma.node_count), wb("wb", p.mb.node_count);
+  StateOf<Dim> pa("pa", p.ma.node_count), pb("pb", p.mb.node_count);
+  GradientView<Dim> ga("ga", p.ma.node_count), gb("gb", p.mb.node_count);
+  linear_field<Dim>(p.ma, wa, ga, pa);
+  linear_field<Dim>(p.mb, wb, gb, pb);
+  const auto a0 = snapshot(wa), b0 = snapshot(wb);
+  PartnerGradients<Dim, Space> g;
+  g.gradient_a = ga;
+  g.gradient_b = gb;
+  g.limiter_a = pa;
+  g.limiter_b = pb;
+  couple_interface(p.iface, p.ma, wa, p.mb, wb, g);
+  const double carried = largest_change<Dim>(p, a0, wa, b0, wb);
+  Kokkos::deep_copy(wa, a0);
+  Kokkos::deep_copy(wb, b0);
+  couple_interface(p.iface, p.ma, wa, p.mb, wb);
+  const double nodal = largest_change<Dim>(p, a0, wa, b0, wb);
+  return {carried, nodal};
+}
+
+template <int Dim>
+GradientView<Dim> random_gradient(const redyn::mesh::DeviceMesh<Dim, Space>& m, unsigned seed,
+                                  double scale) {
+  GradientView<Dim> g("test::g", m.node_count);
+  auto h = Kokkos::create_mirror_view(g);
+  std::mt19937 rng(seed);
+  for (Index i = 0; i < m.node_count; ++i) {
+    for (int v = 0; v < Dim + 2; ++v) {
+      for (int d = 0; d < Dim; ++d) {
+        h(i, v, d) = scale * (static_cast<double>(rng()) / 4294967295.0 - 0.5);
+      }
+    }
+  }
+  Kokkos::deep_copy(g, h);
+  return g;
+}
+
+/// Random states coupled with carried partner states (gradients `ga`, `gb`, random limiter
+/// factors) and with nodal ones: whether the results are the same bits.
+template <int Dim>
+bool carried_equals_nodal(Pair<Dim>& p, const GradientView<Dim>& ga, const GradientView<Dim>& gb) {
+  p.update();
+  const auto wa = random_state(p.ma, 11), wb = random_state(p.mb, 12);
+  const auto a0 = snapshot(wa), b0 = snapshot(wb);
+  PartnerGradients<Dim, Space> g;
+  g.gradient_a = ga;
+  g.gradient_b = gb;
+  g.limiter_a = random_state(p.ma, 15);
+  g.limiter_b = random_state(p.mb, 16);
+  couple_interface(p.iface, p.ma, wa, p.mb, wb, g);
+  const auto a1 = snapshot(wa), b1 = snapshot(wb);
+  Kokkos::deep_copy(wa, a0);
+  Kokkos::deep_copy(wb, b0);
+  couple_interface(p.iface, p.ma, wa, p.mb, wb);
+  const auto a2 = host(wa), b2 = host(wb);
+  return std::memcmp(a1.data(), a2.data(), a1.span() * sizeof(double)) == 0 &&
+         std::memcmp(b1.data(), b2.data(), b1.span() * sizeof(double)) == 0;
+}
+
+/// Whether every side-A interface node has a side-B node at bitwise the same coordinates.
+template <int Dim>
+bool coincident_coordinates(const Pair<Dim>& p) {
+  const auto xa = host(p.ma.coordinates), xb = host(p.mb.coordinates);
+  const auto na = host(p.iface.side_a.entry_nodes), nb = host(p.iface.side_b.entry_nodes);
+  for (Index i = 0; i < p.iface.side_a.entry_count; ++i) {
+    bool found = false;
+    for (Index j = 0; j < p.iface.side_b.entry_count && !found; ++j) {
+      bool same = true;
+      for (int d = 0; d < Dim; ++d) {
+        same = same && xa(na(i), d) == xb(nb(j), d);
+      }
+      found = same;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("partner states carried by gradients keep a linear field on displaced points", "[unit]") {
+  Pair<2> p2(prepared("rectangle(nx=8,ny=8)"), "xmax",
+             prepared("rectangle(x0=1,x1=2,nx=3,ny=9,y0=-0.0875,y1=1.0375)"), "xmin");
+  const auto [carried2, nodal2] = linear_field_changes(p2);
+  INFO("2-D: carried " << carried2 << ", nodal " << nodal2);
+  CHECK(carried2 <= 1e-14);
+  CHECK(nodal2 > 1e-4);
+  Pair<3> p3(prepared("box(nx=4,ny=4,nz=4,type=mixed)"), "xmax",
+             prepared("box(x0=1,x1=2,nx=2,ny=7,nz=6,y0=-0.1,y1=1.1,z0=-0.05,z1=1.05,type=tet)"),
+             "xmin");
+  const auto [carried3, nodal3] = linear_field_changes(p3);
+  INFO("3-D: carried " << carried3 << ", nodal " << nodal3);
+  CHECK(carried3 <= 1e-14);
+  CHECK(nodal3 > 1e-4);
+}
+
+TEST_CASE(
+    "carried partner states give eq. (1) bit for bit on matching points and when not "
+    "positive",
+    "[unit]") {
+  Pair<2> m2(prepared("rectangle(nx=6,ny=7,type=mixed)"), "xmax",
+             prepared("rectangle(x0=1,x1=2,nx=3,ny=7,type=tri)"), "xmin");
+  REQUIRE(coincident_coordinates(m2));
+  CHECK(carried_equals_nodal(m2, random_gradient(m2.ma, 13, 1.0), random_gradient(m2.mb, 14, 1.0)));
+  Pair<3> m3(prepared("box(nx=3,ny=4,nz=5,type=prism)"), "xmax",
+             prepared("box(x0=1,x1=2,nx=2,ny=4,nz=5,type=hex)"), "xmin");
+  REQUIRE(coincident_coordinates(m3));
+  CHECK(carried_equals_nodal(m3, random_gradient(m3.ma, 13, 1.0), random_gradient(m3.mb, 14, 1.0)));
+  // Displaced points on the line x = 1 (no two coincide): carried states differ from eq. (1);
+  // with d rho / dy = +1e6 and d p / dy = -1e6 every carried state has a negative density or
+  // pressure (dy != 0 everywhere), and NaN gradients give NaN: all fall back to their nodal
+  // state, and the result is eq. (1) bit for bit.
+  Pair<2> d2(prepared("rectangle(nx=8,ny=8)"), "xmax",
+             prepared("rectangle(x0=1,x1=2,nx=3,ny=9,y0=-0.0875,y1=1.0375)"), "xmin");
+  CHECK_FALSE(
+      carried_equals_nodal(d2, random_gradient(d2.ma, 13, 1.0), random_gradient(d2.mb, 14, 1.0)));
+  const auto negative = [](const redyn::mesh::DeviceMesh<2, Space>& m) {
+    GradientView<2> g("test::g", m.node_count);
+    auto h = Kokkos::create_mirror_view(g);
+    for (Index i = 0; i < m.node_count; ++i) {
+      h(i, 0, 1) = 1e6;
+      h(i, 3, 1) = -1e6;
+    }
+    Kokkos::deep_copy(g, h);
+    return g;
+  };
+  CHECK(carried_equals_nodal(d2, negative(d2.ma), negative(d2.mb)));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  GradientView<2> na("test::nan_a", d2.ma.node_count), nb("test::nan_b", d2.mb.node_count);
+  Kokkos::deep_copy(na, nan);
+  Kokkos::deep_copy(nb, nan);
+  CHECK(carried_equals_nodal(d2, na, nb));
 }
