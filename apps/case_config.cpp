@@ -126,7 +126,9 @@ constexpr std::array kPartnerStates{
     Choice<dynamics::InterfaceSettings::PartnerStates>{
         "nodal", dynamics::InterfaceSettings::PartnerStates::Nodal},
     Choice<dynamics::InterfaceSettings::PartnerStates>{
-        "gradient", dynamics::InterfaceSettings::PartnerStates::Gradient}};
+        "gradient", dynamics::InterfaceSettings::PartnerStates::Gradient},
+    Choice<dynamics::InterfaceSettings::PartnerStates>{
+        "mean_gradient", dynamics::InterfaceSettings::PartnerStates::MeanGradient}};
 constexpr std::array kInnerJacobians{Choice<bool>{"frozen", false}, Choice<bool>{"updated", true}};
 constexpr std::array kProgress{
     Choice<OutputSettings::Progress>{"auto", OutputSettings::Progress::Auto},

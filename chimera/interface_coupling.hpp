@@ -35,6 +35,10 @@ namespace redyn::chimera {
 enum class PartnerStates {
   Nodal,     ///< W_j at the partner's own point x_j: the seed paper's eq. (1) (default)
   Gradient,  ///< W_j carried to the receiving point with the partner's limited gradient
+  /// W_j + (G_i + G_j)/2 . (x_i - x_j) in conservative variables (G the limited gradients
+  /// converted): each pair's two corrections cancel, so the exchange stays as conservative as
+  /// eq. (1) itself
+  MeanGradient,
 };
 
 /// \brief What PartnerStates::Gradient needs: per side the gradients of the primitive
@@ -47,6 +51,8 @@ struct PartnerGradients {
   Kokkos::View<const double * [Dim + 2][Dim], Memory> gradient_a, gradient_b;
   Kokkos::View<const double * [Dim + 2], Memory> limiter_a, limiter_b;
   kernels::IdealGas gas;
+  /// PartnerStates::Gradient or MeanGradient (Nodal: use couple_interface without gradients)
+  PartnerStates mode = PartnerStates::Gradient;
 };
 
 namespace detail {
@@ -113,6 +119,96 @@ KOKKOS_INLINE_FUNCTION void carried_partner_state(const StateView& w, const Grad
     out[1 + d] = c.m[d];
   }
   out[nvar - 1] = c.E;
+}
+
+/// \brief The limited primitive gradient phi o G of node `j` converted to the conservative
+///        variables at W_j: d rho, d(rho u) = u d rho + rho d u,
+///        d E = d p / (gamma - 1) + |u|^2 / 2 d rho + rho u . d u; zero without gradients.
+template <int Dim, class StateView, class GradientView, class LimiterView>
+KOKKOS_INLINE_FUNCTION void conservative_gradient(const StateView& w, const GradientView& grad,
+                                                  const LimiterView& phi, const Index j,
+                                                  const bool use_gradient,
+                                                  const kernels::IdealGas& gas,
+                                                  double (&g)[Dim + 2][Dim]) {
+  constexpr int nvar = Dim + 2;
+  if (!use_gradient) {
+    for (int k = 0; k < nvar; ++k) {
+      for (int d = 0; d < Dim; ++d) {
+        g[k][d] = 0.0;
+      }
+    }
+    return;
+  }
+  const double rho = w(j, 0);
+  double u[Dim], u2 = 0.0;
+  for (int c = 0; c < Dim; ++c) {
+    u[c] = w(j, 1 + c) / rho;
+    u2 += u[c] * u[c];
+  }
+  for (int d = 0; d < Dim; ++d) {
+    const double drho = phi(j, 0) * grad(j, 0, d);
+    double e = phi(j, nvar - 1) * grad(j, nvar - 1, d) / (gas.gamma - 1.0) + 0.5 * u2 * drho;
+    g[0][d] = drho;
+    for (int c = 0; c < Dim; ++c) {
+      const double du = phi(j, 1 + c) * grad(j, 1 + c, d);
+      g[1 + c][d] = u[c] * drho + rho * du;
+      e += rho * u[c] * du;
+    }
+    g[nvar - 1][d] = e;
+  }
+}
+
+/// Density and pressure of a conservative state positive (false for NaN).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool positive_state(const double (&q)[Dim + 2],
+                                           const kernels::IdealGas& gas) {
+  if (!(q[0] > 0.0)) {
+    return false;
+  }
+  double m2 = 0.0;
+  for (int c = 0; c < Dim; ++c) {
+    m2 += q[1 + c] * q[1 + c];
+  }
+  return (gas.gamma - 1.0) * (q[Dim + 1] - 0.5 * m2 / q[0]) > 0.0;
+}
+
+/// \brief PartnerStates::MeanGradient: the partner state W_p + d for the receiving node r,
+///        d = (g_r + g_p) / 2 . (x_r - x_p) (conservative gradients); W_p where x_r == x_p or
+///        where W_p + d or W_r - d would not be positive. The partner's eq. (1) gets -d
+///        (the same bits negated) under the same condition, so the pair's corrections cancel.
+template <int Dim, class StateView, class CoordinateView>
+KOKKOS_INLINE_FUNCTION void mean_gradient_partner_state(
+    const StateView& w_r, const Index r, const double (&g_r)[Dim + 2][Dim],
+    const double (&x_r)[Dim], const StateView& w_p, const CoordinateView& x, const Index p,
+    const double (&g_p)[Dim + 2][Dim], const kernels::IdealGas& gas, double (&out)[Dim + 2]) {
+  constexpr int nvar = Dim + 2;
+  for (int k = 0; k < nvar; ++k) {
+    out[k] = w_p(p, k);
+  }
+  double dx[Dim];
+  bool displaced = false;
+  for (int d = 0; d < Dim; ++d) {
+    dx[d] = x_r[d] - x(p, d);
+    displaced = displaced || dx[d] != 0.0;
+  }
+  if (!displaced) {
+    return;
+  }
+  double carried[nvar], left[nvar];
+  for (int k = 0; k < nvar; ++k) {
+    double c = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      c += 0.5 * (g_r[k][d] + g_p[k][d]) * dx[d];
+    }
+    carried[k] = out[k] + c;
+    left[k] = w_r(r, k) - c;
+  }
+  if (!positive_state<Dim>(carried, gas) || !positive_state<Dim>(left, gas)) {
+    return;
+  }
+  for (int k = 0; k < nvar; ++k) {
+    out[k] = carried[k];
+  }
 }
 
 /// sum over both sides' interface nodes of W V (deterministic).
@@ -215,13 +311,17 @@ InterfaceReport couple_interface_states(
     const bool use_a = ga.extent(0) > 0 && pa.extent(0) > 0;
     const bool use_b = gb.extent(0) > 0 && pb.extent(0) > 0;
     const kernels::IdealGas gas = gradients->gas;
+    const bool mean = gradients->mode == PartnerStates::MeanGradient;
     Kokkos::parallel_for(
         "chimera::interface_coupling_carried", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
-          double num[nvar], partner[nvar], xi[Dim];
+          double num[nvar], partner[nvar], xi[Dim], g_own[nvar][Dim], g_partner[nvar][Dim];
           if (e < na) {
             const Index node = a.entry_nodes(e);
             for (int d = 0; d < Dim; ++d) {
               xi[d] = xa(node, d);
+            }
+            if (mean) {
+              conservative_gradient<Dim>(w_a, ga, pa, node, use_a, gas, g_own);
             }
             double den = va(node);
             for (int k = 0; k < nvar; ++k) {
@@ -231,7 +331,13 @@ InterfaceReport couple_interface_states(
               const Index j = o.sub_entry_b(s);
               const Index nj = b.entry_nodes(j);
               const double weight = o.sub_area(s) / b.entry_measure(j) * vb(nj);
-              carried_partner_state<Dim>(w_b, gb, pb, xb, nj, xi, use_b, gas, partner);
+              if (mean) {
+                conservative_gradient<Dim>(w_b, gb, pb, nj, use_b, gas, g_partner);
+                mean_gradient_partner_state<Dim>(w_a, node, g_own, xi, w_b, xb, nj, g_partner, gas,
+                                                 partner);
+              } else {
+                carried_partner_state<Dim>(w_b, gb, pb, xb, nj, xi, use_b, gas, partner);
+              }
               for (int k = 0; k < nvar; ++k) {
                 num[k] += weight * partner[k];
               }
@@ -246,6 +352,9 @@ InterfaceReport couple_interface_states(
             for (int d = 0; d < Dim; ++d) {
               xi[d] = xb(node, d);
             }
+            if (mean) {
+              conservative_gradient<Dim>(w_b, gb, pb, node, use_b, gas, g_own);
+            }
             double den = vb(node);
             for (int k = 0; k < nvar; ++k) {
               num[k] = w_b(node, k) * den;
@@ -255,7 +364,13 @@ InterfaceReport couple_interface_states(
               const Index i = o.sub_entry_a(s);
               const Index ni = a.entry_nodes(i);
               const double weight = o.sub_area(s) / a.entry_measure(i) * va(ni);
-              carried_partner_state<Dim>(w_a, ga, pa, xa, ni, xi, use_a, gas, partner);
+              if (mean) {
+                conservative_gradient<Dim>(w_a, ga, pa, ni, use_a, gas, g_partner);
+                mean_gradient_partner_state<Dim>(w_b, node, g_own, xi, w_a, xa, ni, g_partner, gas,
+                                                 partner);
+              } else {
+                carried_partner_state<Dim>(w_a, ga, pa, xa, ni, xi, use_a, gas, partner);
+              }
               for (int k = 0; k < nvar; ++k) {
                 num[k] += weight * partner[k];
               }

@@ -52,7 +52,12 @@ class ChimeraFlow {
           m_solvers[b]->device_mesh(), s.patch_b, o));
       m_sides.push_back({a, b});
       m_conservative.push_back(s.coupling == InterfaceSettings::Coupling::Conservative);
-      m_carried.push_back(s.partner_states == InterfaceSettings::PartnerStates::Gradient);
+      m_partner_states.push_back(s.partner_states == InterfaceSettings::PartnerStates::Gradient
+                                     ? chimera::PartnerStates::Gradient
+                                 : s.partner_states ==
+                                         InterfaceSettings::PartnerStates::MeanGradient
+                                     ? chimera::PartnerStates::MeanGradient
+                                     : chimera::PartnerStates::Nodal);
       m_face_speeds.emplace_back("chimera::" + s.name + "::face_speed", 0);
       m_side_motions.push_back({});
     }
@@ -229,9 +234,10 @@ class ChimeraFlow {
       Solver& a = *m_solvers[m_sides[i][0]];
       Solver& b = *m_solvers[m_sides[i][1]];
       chimera::InterfaceReport r;
-      if (m_carried[i] && (a.gradients_current() || b.gradients_current())) {
-        // partner_states: gradient, with the limited primitive gradients of the stage's
-        // residual evaluation; a grid without current gradients (first order, or before the
+      if (m_partner_states[i] != chimera::PartnerStates::Nodal &&
+          (a.gradients_current() || b.gradients_current())) {
+        // partner_states: gradient or mean_gradient, with the limited primitive gradients of the
+        // stage's residual evaluation; a grid without current gradients (first order, or before the
         // first residual) gives its nodal states.
         chimera::PartnerGradients<Dim, ExecSpace> g;
         if (a.gradients_current()) {
@@ -243,6 +249,7 @@ class ChimeraFlow {
           g.limiter_b = b.workspace().limiter;
         }
         g.gas = a.gas();
+        g.mode = m_partner_states[i];
         r = chimera::couple_interface(m_interfaces[i], a.device_mesh(), a.workspace().conservative,
                                       b.device_mesh(), b.workspace().conservative, g, m_measure);
       } else {
@@ -392,7 +399,7 @@ class ChimeraFlow {
   std::vector<chimera::CommonSurfaceInterface<Dim, ExecSpace>> m_interfaces;
   std::vector<std::array<std::size_t, 2>> m_sides;
   std::vector<bool> m_conservative;
-  std::vector<bool> m_carried;  ///< partner_states: gradient
+  std::vector<chimera::PartnerStates> m_partner_states;
   std::vector<Kokkos::View<double*, Memory>> m_face_speeds;
   std::vector<std::array<chimera::SideMotion, 2>> m_side_motions;
   std::unique_ptr<chimera::OversetAssembly<Dim, ExecSpace>> m_overset;

@@ -293,9 +293,10 @@ struct GridSettings {
 ///        conservative sliding-interface fluxes.
 struct InterfaceSettings {
   enum class Coupling { Extrapolation, Conservative };
-  /// Partner states of eq. (1): nodal (the paper's) or carried to the receiving point with the
-  /// partner's limited primitive gradient (chimera::PartnerStates).
-  enum class PartnerStates { Nodal, Gradient };
+  /// Partner states of eq. (1): nodal (the paper's), carried to the receiving point with the
+  /// partner's limited primitive gradient, or corrected by the pair's mean conservative
+  /// gradient (chimera::PartnerStates).
+  enum class PartnerStates { Nodal, Gradient, MeanGradient };
   std::string name;
   std::string grid_a, patch_a, grid_b, patch_b;
   Coupling coupling = Coupling::Extrapolation;

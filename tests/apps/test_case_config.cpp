@@ -939,6 +939,13 @@ TEST_CASE("Chimera cases: grids and chimera sections parse, resolve and round-tr
   const FlowCase g_again = parse_case_text(echo, "cases/two_grids.yaml");
   CHECK(g_again == g);
   CHECK_FALSE(g_again == c);
+  const std::string to = "partner_states: gradient";
+  text.replace(text.find(to), to.size(), "partner_states: mean_gradient");
+  const FlowCase m = parse_case_text(text, "cases/two_grids.yaml");
+  CHECK(m.chimera.interfaces[0].partner_states ==
+        redyn::dynamics::InterfaceSettings::PartnerStates::MeanGradient);
+  CHECK_THAT(resolved_case_yaml(m), Catch::Contains("partner_states: mean_gradient"));
+  CHECK(parse_case_text(resolved_case_yaml(m), "cases/two_grids.yaml") == m);
 }
 
 TEST_CASE("Chimera cases: mistakes are named with their key and line") {
@@ -958,7 +965,8 @@ TEST_CASE("Chimera cases: mistakes are named with their key and line") {
   CHECK_THAT(chimera_error(replaced("coupling: conservative",
                                     "coupling: extrapolation, partner_states: linear")),
              Catch::Contains("chimera.interfaces[0].partner_states") &&
-                 Catch::Contains("nodal, gradient") && Catch::Contains("cases/bad.yaml:10:"));
+                 Catch::Contains("nodal, gradient, mean_gradient") &&
+                 Catch::Contains("cases/bad.yaml:10:"));
   CHECK_THAT(chimera_error(replaced("coupling: conservative",
                                     "coupling: conservative, partner_states: gradient")),
              Catch::Contains("chimera.interfaces[0].partner_states") &&

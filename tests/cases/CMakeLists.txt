@@ -46,8 +46,8 @@ endforeach()
 # grid's for the conservative interface and, on matching points, for eq. (1); the rest
 # reported): a few seconds each.
 foreach(name rotating_freestream_extrapolation rotating_freestream_conservative
-             rotating_freestream_classical vortex_chimera vortex_chimera_sliding
-             vortex_chimera_rotating)
+             rotating_freestream_classical rotating_freestream_mean_gradient_extrapolation
+             vortex_chimera vortex_chimera_sliding vortex_chimera_rotating)
   redyn_add_case_test(${name} regression)
 endforeach()
 # The seed paper's Fig. 9 (ramp, 6 x 6000 steps) and Fig. 6/8 (NACA 0012 M 20, 4 x 3000 first-order steps)

@@ -808,12 +808,13 @@ def vortex_chimera_rotating(tmp):
     """The isentropic vortex through a turning inner disc (vortex_chimera_rotating_*): the
     conservative interface's density error after the crossing is within 10% of the joined
     single grid's, eq. (1) on the sliding points is reported, and the disc really turned."""
-    runs = {m: os.path.join(tmp, m) for m in ("single", "conservative", "extrapolation")}
+    runs = {m: os.path.join(tmp, m) for m in ("single", "conservative", "extrapolation",
+                                              "mean_gradient_extrapolation")}
     co.run_cases_concurrently(redyn, [(os.path.join(cases_dir, f"vortex_chimera_rotating_{m}.yaml"),
                                        out) for m, out in runs.items()])
     single, t = vortex_rotating_error(runs["single"])
     print(f"      single (joined grid): density error {single:.4e} at t = {t:g}")
-    for method in ("conservative", "extrapolation"):
+    for method in ("conservative", "extrapolation", "mean_gradient_extrapolation"):
         out = runs[method]
         error, t = vortex_rotating_error(out)
         h = co.history(out)
@@ -823,7 +824,7 @@ def vortex_chimera_rotating(tmp):
                 f"single grid's (summed |mass defect| {defect:.2e}, disc turned {turned:.1f} deg, "
                 f"Chimera {100 * co.summary(out)['chimera']['fraction_of_run']:.1f}% of the run)")
         check(turned > 89.0, f"{method}: the disc turned by {turned:.2f} deg (90)")
-        if method == "conservative":
+        if method in ("conservative", "mean_gradient_extrapolation"):
             check(error <= 1.1 * single, text + " (<= 1.1)")
         else:
             print("      " + text)
@@ -945,13 +946,21 @@ tests = {"sod": sod, "freestream_3d": freestream_3d, "ramp_m20": ramp_m20,
          # Eq. (1) averages displaced points after every stage: on non-matching points that
          # smooths the vortex along the line (docs/chimera.md), so only the matching variant of
          # the extrapolating method is held to 10%; the others are reported.
+         # *_mean_gradient_extrapolation: eq. (1) with each pair's offset corrected by the mean
+         # of the two limited gradients (partner_states: mean_gradient), held to 10% as well.
          "vortex_chimera": vortex_chimera_cases([("matching_extrapolation", True),
                                                  ("conservative", True),
-                                                 ("extrapolation", False), ("classical", False)]),
+                                                 ("extrapolation", False), ("classical", False),
+                                                 ("mean_gradient_extrapolation", True),
+                                                 ("matching_mean_gradient_extrapolation", True)]),
          "vortex_chimera_rotating": vortex_chimera_rotating,
          "vortex_chimera_sliding": vortex_chimera_cases([("sliding_conservative", True),
-                                                         ("sliding_extrapolation", False)]),
+                                                         ("sliding_extrapolation", False),
+                                                         ("sliding_mean_gradient_extrapolation",
+                                                          True)]),
          "rotating_freestream_extrapolation": rotating_freestream("extrapolation"),
+         "rotating_freestream_mean_gradient_extrapolation":
+             rotating_freestream("mean_gradient_extrapolation"),
          "rotating_freestream_conservative": rotating_freestream("conservative"),
          "rotating_freestream_classical": rotating_freestream("classical"),
          "sweep_example": sweep_example}

@@ -549,9 +549,11 @@ using StateOf = Kokkos::View<double * [Dim + 2], Space::memory_space>;
 
 /// A field linear in space in the primitive variables: states (conservative), gradients (the
 /// exact constant ones) and limiter factors 1 on every node of `m`.
+/// With `conservative` the conservative variables are linear instead (rows: rho, m, E) and the
+/// gradients are the primitive ones of that field at each node.
 template <int Dim>
 void linear_field(const redyn::mesh::DeviceMesh<Dim, Space>& m, const StateOf<Dim>& w,
-                  const GradientView<Dim>& g, const StateOf<Dim>& phi) {
+                  const GradientView<Dim>& g, const StateOf<Dim>& phi, bool conservative = false) {
   constexpr int nvar = Dim + 2;
   // P_v(x) = base_v + sum_d slope_vd x_d: rho, u, (w), p all positive on [0, 2] x [-0.1, 1.1]^2.
   const double base[5] = {1.0, 0.3, 0.1, -0.2, 1.0};
@@ -572,6 +574,31 @@ void linear_field(const redyn::mesh::DeviceMesh<Dim, Space>& m, const StateOf<Di
         hg(n, v, d) = slope[row][d];
       }
       hp(n, v) = 1.0;
+    }
+    if (conservative) {
+      // W = (rho, rho u, E) linear (E = p / (gamma - 1) + ... from the rows above, scaled up to
+      // keep the pressure positive); primitive gradients by the chain rule at the node.
+      p[nvar - 1] = 3.0 * p[nvar - 1];
+      const double rho = p[0];
+      double u[Dim], u2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        u[d] = p[1 + d] / rho;
+        u2 += u[d] * u[d];
+      }
+      for (int d = 0; d < Dim; ++d) {
+        const double drho = hg(n, 0, d);
+        double dp = 3.0 * hg(n, nvar - 1, d) + 0.5 * u2 * drho;
+        for (int c = 0; c < Dim; ++c) {
+          const double dm = hg(n, 1 + c, d);
+          hg(n, 1 + c, d) = (dm - u[c] * drho) / rho;
+          dp -= u[c] * dm;
+        }
+        hg(n, nvar - 1, d) = (gas.gamma - 1.0) * dp;
+      }
+      for (int k = 0; k < nvar; ++k) {
+        hw(n, k) = p[k];
+      }
+      continue;
     }
     redyn::kernels::Primitive<Dim> q;
     q.rho = p[0];
@@ -619,16 +646,21 @@ double largest_change(const Pair<Dim>& p, const Host& a0, const StateOf<Dim>& wa
 /// A linear field on both sides of a non-matching interface: with partner states carried by
 /// their (exact) gradients eq. (1) keeps every interface node's state; with nodal partner
 /// states (the paper's eq. (1)) it does not. Returns {carried, nodal} largest changes.
+/// PartnerStates::Gradient is exact for a field linear in the primitive variables, MeanGradient
+/// for one linear in the conservative variables.
 template <int Dim>
-std::pair<double, double> linear_field_changes(Pair<Dim>& p) {
+std::pair<double, double> linear_field_changes(Pair<Dim>& p,
+                                               PartnerStates mode = PartnerStates::Gradient) {
   p.update();
   StateOf<Dim> wa("wa", p.ma.node_count), wb("wb", p.mb.node_count);
   StateOf<Dim> pa("pa", p.ma.node_count), pb("pb", p.mb.node_count);
   GradientView<Dim> ga("ga", p.ma.node_count), gb("gb", p.mb.node_count);
-  linear_field<Dim>(p.ma, wa, ga, pa);
-  linear_field<Dim>(p.mb, wb, gb, pb);
+  const bool conservative = mode == PartnerStates::MeanGradient;
+  linear_field<Dim>(p.ma, wa, ga, pa, conservative);
+  linear_field<Dim>(p.mb, wb, gb, pb, conservative);
   const auto a0 = snapshot(wa), b0 = snapshot(wb);
   PartnerGradients<Dim, Space> g;
+  g.mode = mode;
   g.gradient_a = ga;
   g.gradient_b = gb;
   g.limiter_a = pa;
@@ -662,11 +694,13 @@ GradientView<Dim> random_gradient(const redyn::mesh::DeviceMesh<Dim, Space>& m, 
 /// Random states coupled with carried partner states (gradients `ga`, `gb`, random limiter
 /// factors) and with nodal ones: whether the results are the same bits.
 template <int Dim>
-bool carried_equals_nodal(Pair<Dim>& p, const GradientView<Dim>& ga, const GradientView<Dim>& gb) {
+bool carried_equals_nodal(Pair<Dim>& p, const GradientView<Dim>& ga, const GradientView<Dim>& gb,
+                          PartnerStates mode = PartnerStates::Gradient) {
   p.update();
   const auto wa = random_state(p.ma, 11), wb = random_state(p.mb, 12);
   const auto a0 = snapshot(wa), b0 = snapshot(wb);
   PartnerGradients<Dim, Space> g;
+  g.mode = mode;
   g.gradient_a = ga;
   g.gradient_b = gb;
   g.limiter_a = random_state(p.ma, 15);
@@ -754,4 +788,60 @@ TEST_CASE(
   Kokkos::deep_copy(na, nan);
   Kokkos::deep_copy(nb, nan);
   CHECK(carried_equals_nodal(d2, na, nb));
+}
+
+TEST_CASE(
+    "mean-gradient partner states keep a linear field, give eq. (1) on matching points and "
+    "conserve where eq. (1) does",
+    "[unit]") {
+  Pair<2> p2(prepared("rectangle(nx=8,ny=8)"), "xmax",
+             prepared("rectangle(x0=1,x1=2,nx=3,ny=9,y0=-0.0875,y1=1.0375)"), "xmin");
+  const auto [mean2, nodal2] = linear_field_changes(p2, PartnerStates::MeanGradient);
+  INFO("2-D: mean gradient " << mean2 << ", nodal " << nodal2);
+  CHECK(mean2 <= 1e-14);
+  CHECK(nodal2 > 1e-4);
+  Pair<3> p3(prepared("box(nx=4,ny=4,nz=4,type=mixed)"), "xmax",
+             prepared("box(x0=1,x1=2,nx=2,ny=7,nz=6,y0=-0.1,y1=1.1,z0=-0.05,z1=1.05,type=tet)"),
+             "xmin");
+  const auto [mean3, nodal3] = linear_field_changes(p3, PartnerStates::MeanGradient);
+  INFO("3-D: mean gradient " << mean3 << ", nodal " << nodal3);
+  CHECK(mean3 <= 1e-14);
+  CHECK(nodal3 > 1e-4);
+  Pair<2> m2(prepared("rectangle(nx=6,ny=7,type=mixed)"), "xmax",
+             prepared("rectangle(x0=1,x1=2,nx=3,ny=7,type=tri)"), "xmin");
+  CHECK(carried_equals_nodal(m2, random_gradient(m2.ma, 13, 1.0), random_gradient(m2.mb, 14, 1.0),
+                             PartnerStates::MeanGradient));
+  Pair<3> m3(prepared("box(nx=3,ny=4,nz=5,type=prism)"), "xmax",
+             prepared("box(x0=1,x1=2,nx=2,ny=4,nz=5,type=hex)"), "xmin");
+  CHECK(carried_equals_nodal(m3, random_gradient(m3.ma, 13, 1.0), random_gradient(m3.mb, 14, 1.0),
+                             PartnerStates::MeanGradient));
+  // A straight, fully covered line with the same normal spacing on both sides (the vortex
+  // cases' geometry): eq. (1) conserves sum W V there, and so does the mean-gradient exchange
+  // (each pair's corrections cancel); one-sided carried states do not.
+  Pair<2> c2(prepared("rectangle(nx=8,ny=8)"), "xmax", prepared("rectangle(x0=1,x1=2,nx=8,ny=9)"),
+             "xmin");
+  c2.update();
+  const auto defect = [&](const PartnerStates* mode) {
+    const auto wa = random_state(c2.ma, 21), wb = random_state(c2.mb, 22);
+    PartnerGradients<2, Space> g;
+    g.gradient_a = random_gradient(c2.ma, 23, 1.0);
+    g.gradient_b = random_gradient(c2.mb, 24, 1.0);
+    g.limiter_a = random_state(c2.ma, 25);
+    g.limiter_b = random_state(c2.mb, 26);
+    if (mode) g.mode = *mode;
+    const InterfaceReport r = mode ? couple_interface(c2.iface, c2.ma, wa, c2.mb, wb, g)
+                                   : couple_interface(c2.iface, c2.ma, wa, c2.mb, wb);
+    double worst = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      worst = std::max(worst, std::abs(r.defect[k]) / std::abs(r.conserved_before[k]));
+    }
+    return worst;
+  };
+  const PartnerStates mean = PartnerStates::MeanGradient, carried = PartnerStates::Gradient;
+  const double d_nodal = defect(nullptr), d_mean = defect(&mean), d_carried = defect(&carried);
+  INFO("relative defects: nodal " << d_nodal << ", mean gradient " << d_mean << ", carried "
+                                  << d_carried);
+  CHECK(d_nodal <= 1e-14);
+  CHECK(d_mean <= 1e-14);
+  CHECK(d_carried > 1e-6);
 }
