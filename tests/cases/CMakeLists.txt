@@ -50,7 +50,7 @@ foreach(name rotating_freestream_extrapolation rotating_freestream_conservative
              vortex_chimera vortex_chimera_sliding vortex_chimera_rotating)
   redyn_add_case_test(${name} regression)
 endforeach()
-# The seed paper's Fig. 9 (ramp, 6 x 6000 steps) and Fig. 6/8 (NACA 0012 M 20, 4 x 3000 first-order steps)
+# The seed paper's Fig. 9 (ramp, 7 x 6000 steps, eq. (1) with mean-gradient partner states reported) and Fig. 6/8 (NACA 0012 M 20, 4 x 3000 first-order steps)
 # comparisons of the single grid, eq. (1), the conservative interface and classical overlap:
 # minutes each, validation. The ramp's deviation acceptance for eq. (1) on non-matching points
 # (<= 1% of the jump, <= 0.2 x classical) fails (2.8%, 2.1x; matching points: 0.28%): see

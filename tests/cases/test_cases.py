@@ -549,7 +549,7 @@ def ramp_line_points():
 def ramp_m20_chimera(tmp):
     """The seed paper's Fig. 9 comparison: the ramp_m20_chimera_* cases (single grid, the
     extrapolating common surface on non-matching and on matching points, the conservative
-    sliding interface, classical overlap). The single grid and eq. (1) meet the exact shock
+    sliding interface, classical overlap; eq. (1) with mean-gradient partner states reported). The single grid and eq. (1) meet the exact shock
     angle and pressure ratio; the pressures along RAMP_LINES of eq. (1) deviate from the single
     grid's by an RMS of at most 1% of the shock's jump and 20% of the classical method's
     deviation (the issue's acceptance; on the non-matching points it is not met, docs/chimera.md
@@ -565,7 +565,7 @@ def ramp_m20_chimera(tmp):
                     time="{mode: steady, cfl: 0.8, cfl_start: 0.2, cfl_ramp_steps: 200, "
                          "max_steps: 5900, residual_drop_orders: 6}")
     for method in ("single", "single_5900", "extrapolation", "matching_extrapolation",
-                   "conservative", "classical"):
+                   "conservative", "classical", "mean_gradient_extrapolation"):
         out = os.path.join(tmp, method)
         case = early if method == "single_5900" else os.path.join(
             cases_dir, f"ramp_m20_chimera_{method}.yaml")
@@ -592,7 +592,7 @@ def ramp_m20_chimera(tmp):
                   f"shock angle {beta:.2f} deg ({beta - RAMP_SHOCK_ANGLE:+.2f})")
     deviation = {}
     for method in ("single_5900", "extrapolation", "matching_extrapolation", "conservative",
-                   "classical"):
+                   "classical", "mean_gradient_extrapolation"):
         d = (sampled[method] - sampled["single"]) / jump
         check(np.all(np.isfinite(d)), f"{method}: every line point inside the grids")
         rms = float(np.sqrt(np.nanmean(d ** 2)))
@@ -609,6 +609,10 @@ def ramp_m20_chimera(tmp):
     check(deviation["matching_extrapolation"] <= 0.01,
           f"matching_extrapolation: RMS pressure deviation {100 * deviation['matching_extrapolation']:.3f}% "
           f"of the jump (<= 1%)")
+    # eq. (1) with partner_states: mean_gradient (not the paper's), reported.
+    print(f"      mean_gradient_extrapolation: deviation "
+          f"{deviation['mean_gradient_extrapolation'] / deviation['classical']:.3f} of the "
+          f"classical method's")
 
 
 def stagnation_cp(mach, gamma=1.4):

@@ -409,6 +409,35 @@ std::vector<double> interface_bits() {
   append(out, wa);
   append(out, wb);
   out.insert(out.end(), r.defect.begin(), r.defect.end());
+  // Partner states carried by (random) gradients, both options.
+  using Gradients = Kokkos::View<double * [Dim + 2][Dim], typename ExecSpace::memory_space>;
+  const auto gradients = [](Index count, unsigned seed) {
+    Gradients g("test::g", count);
+    auto h = Kokkos::create_mirror_view(g);
+    std::mt19937 rng(seed);
+    for (Index i = 0; i < count; ++i) {
+      for (int v = 0; v < Dim + 2; ++v) {
+        for (int d = 0; d < Dim; ++d) {
+          h(i, v, d) = static_cast<double>(rng()) / 4294967295.0 - 0.5;
+        }
+      }
+    }
+    Kokkos::deep_copy(g, h);
+    return g;
+  };
+  PartnerGradients<Dim, ExecSpace> g;
+  g.gradient_a = gradients(p.ma.node_count, 10);
+  g.gradient_b = gradients(p.mb.node_count, 11);
+  g.limiter_a = random_state(p.ma, 12);
+  g.limiter_b = random_state(p.mb, 13);
+  for (const PartnerStates mode : {PartnerStates::Gradient, PartnerStates::MeanGradient}) {
+    g.mode = mode;
+    Kokkos::deep_copy(wa, host(random_state(p.ma, 8)));
+    Kokkos::deep_copy(wb, host(random_state(p.mb, 9)));
+    couple_interface(p.iface, p.ma, wa, p.mb, wb, g);
+    append(out, wa);
+    append(out, wb);
+  }
   return out;
 }
 
