@@ -17,14 +17,20 @@
 /// sliding_interface_flux.hpp for the conservative alternative). Entries without partners keep
 /// their extrapolated state and are counted.
 ///
-/// Option (PartnerStates::Gradient, the case key `partner_states: gradient`; not the paper's):
-/// each partner's state is first carried to the receiving point with its grid's limited
-/// gradient of the primitive variables, W_j -> C(P_j + phi_j o (G_j . (x_i - x_j))), P_j the
-/// primitives of W_j, C() the conservative state; for side B symmetrically. A carried state
-/// whose density or pressure would not be positive (or is NaN) is replaced by the uncorrected
-/// W_j, and a partner at exactly the receiving point (x_i == x_j bit for bit) gives W_j itself,
-/// so matching points get eq. (1) bit for bit. A linear field with exact gradients is kept
-/// exactly on displaced points, which eq. (1) with nodal states does not do.
+/// Options (the case key `partner_states`; not the paper's; docs/chimera.md section 1): the
+/// partners' states are first corrected to the receiving point with the grids' limited
+/// gradients of the primitive variables (those of the stage's residual).
+///  * PartnerStates::Gradient: W_j -> C(P_j + phi_j o (G_j . (x_i - x_j))), P_j the primitives
+///    of W_j, C() the conservative state; side B symmetrically. Exact for fields linear in the
+///    primitives; unstable without a limiter (a centred gradient fed back every stage).
+///  * PartnerStates::MeanGradient: W_j -> W_j + d_ij, d_ij = (g_i + g_j) / 2 . (x_i - x_j) with g
+///    the limited gradients in conservative variables; side B's entry gets W_i - d_ij, so the
+///    two corrections of a pair cancel and the exchange is as conservative as eq. (1). Exact for
+///    fields linear in the conservative variables.
+/// Fallbacks to the uncorrected W_j: a partner at exactly the receiving point (x_i == x_j bit
+/// for bit: matching points get eq. (1) bit for bit), a corrected density or pressure that would
+/// not be positive (or NaN; MeanGradient checks both sides of the pair), a side without
+/// gradients (an empty View: first order).
 
 #include "chimera/common_surface_interface.hpp"
 #include "kernels/gas.hpp"
@@ -41,10 +47,11 @@ enum class PartnerStates {
   MeanGradient,
 };
 
-/// \brief What PartnerStates::Gradient needs: per side the gradients of the primitive
-///        variables (View (nodes, Dim+2, Dim)) and the limiter factors (View (nodes, Dim+2)) of
-///        the solver's last residual evaluation, and the gas. An empty gradient View for a
-///        side (first-order run: no gradients) leaves that side's partner states uncorrected.
+/// \brief What PartnerStates::Gradient and MeanGradient need: per side the gradients of the
+///        primitive variables (View (nodes, Dim+2, Dim)) and the limiter factors (View (nodes,
+///        Dim+2)) of the solver's last residual evaluation, and the gas. An empty gradient View
+///        for a side (first-order run: no gradients) gives that side no correction (Gradient)
+///        or a zero gradient in the pairs' mean (MeanGradient).
 template <int Dim, class ExecSpace>
 struct PartnerGradients {
   using Memory = typename ExecSpace::memory_space;
