@@ -106,6 +106,22 @@ bool walls_overlap(SharedWall<Dim, ExecSpace>& w) {
   return r.coverage_a > 0.0 || r.coverage_b > 0.0;
 }
 
+namespace detail {
+
+/// weight(entry(e)) -= min(1, covered(e) / measure(e)) / 2 over one side's entries.
+template <class ExecSpace, class MeasureView, class CoveredView, class EntryView, class WeightView>
+void subtract_side_shares(const char* label, const MeasureView& measure, const CoveredView& covered,
+                          const EntryView& entry, const WeightView& weight) {
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<ExecSpace>(0, entry.extent(0)), KOKKOS_LAMBDA(const Index e) {
+        const double l = measure(e);
+        const double f = l > 0.0 ? compat::fmin(1.0, covered(e) / l) : 0.0;
+        weight(entry(e)) -= 0.5 * f;
+      });
+}
+
+}  // namespace detail
+
 /// \brief weight_a(b) -= f_i / 2 on side A's entries, weight_b likewise (the weights start at
 ///        1; each boundary entry appears once per side, so no two updates of one kernel meet).
 template <int Dim, class ExecSpace>
@@ -113,25 +129,12 @@ void subtract_shared_wall_shares(
     const SharedWall<Dim, ExecSpace>& w,
     const Kokkos::View<double*, typename ExecSpace::memory_space>& weight_a,
     const Kokkos::View<double*, typename ExecSpace::memory_space>& weight_b) {
-  const auto o = w.overlap.overlap;
-  const auto measure_a = w.overlap.side_a.entry_measure;
-  const auto measure_b = w.overlap.side_b.entry_measure;
-  const auto entry_a = w.boundary_entry_a;
-  const auto entry_b = w.boundary_entry_b;
-  Kokkos::parallel_for(
-      "chimera::shared_wall_share_a", Kokkos::RangePolicy<ExecSpace>(0, entry_a.extent(0)),
-      KOKKOS_LAMBDA(const Index e) {
-        const double l = measure_a(e);
-        const double f = l > 0.0 ? compat::fmin(1.0, o.covered_a(e) / l) : 0.0;
-        weight_a(entry_a(e)) -= 0.5 * f;
-      });
-  Kokkos::parallel_for(
-      "chimera::shared_wall_share_b", Kokkos::RangePolicy<ExecSpace>(0, entry_b.extent(0)),
-      KOKKOS_LAMBDA(const Index e) {
-        const double l = measure_b(e);
-        const double f = l > 0.0 ? compat::fmin(1.0, o.covered_b(e) / l) : 0.0;
-        weight_b(entry_b(e)) -= 0.5 * f;
-      });
+  detail::subtract_side_shares<ExecSpace>(
+      "chimera::shared_wall_share_a", w.overlap.side_a.entry_measure, w.overlap.overlap.covered_a,
+      w.boundary_entry_a, weight_a);
+  detail::subtract_side_shares<ExecSpace>(
+      "chimera::shared_wall_share_b", w.overlap.side_b.entry_measure, w.overlap.overlap.covered_b,
+      w.boundary_entry_b, weight_b);
 }
 
 }  // namespace redyn::chimera
