@@ -67,6 +67,9 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   const bool continuation =
       c.time.cfl_adapt && c.time.relaxation == TimeSettings::Relaxation::Uniform && !unsteady;
   double cfl_next = 0.0;
+  // time.cfl_adapt: the lowest CFL number either adaptive law uses (and starts from).
+  const double cfl_low =
+      c.time.cfl_start > 0.0 ? std::min(c.time.cfl_start, c.time.cfl) : c.time.cfl;
   // Residual evaluations per step: three stages, or one for the implicit step.
   const int stages =
       !unsteady && c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit ? 1 : 3;
@@ -93,19 +96,15 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         cfl = c.time.cfl_start + (c.time.cfl - c.time.cfl_start) * step / c.time.cfl_ramp_steps;
       }
       if (continuation) {
-        cfl = cfl_next > 0.0
-                  ? cfl_next
-                  : std::min(c.time.cfl_start > 0.0 ? c.time.cfl_start : c.time.cfl, c.time.cfl);
+        cfl = cfl_next > 0.0 ? cfl_next : cfl_low;
       } else if (c.time.cfl_adapt && !unsteady) {
         // Switched evolution relaxation; the residual of the previous step sets this step's CFL.
         if (step == c.numerics.first_order_steps + 1 && step > 1) ser_reference = 0.0;
-        const double low =
-            c.time.cfl_start > 0.0 ? std::min(c.time.cfl_start, c.time.cfl) : c.time.cfl;
         cfl = ser_reference > 0.0 && ser_previous > 0.0
-                  ? std::clamp(low * ser_reference / ser_previous, low, c.time.cfl)
-                  : low;
+                  ? std::clamp(cfl_low * ser_reference / ser_previous, cfl_low, c.time.cfl)
+                  : cfl_low;
         // Newton-Krylov: a linear solve that stagnated bounds the CFL (as SU2's CFL_ADAPT).
-        if (cfl_bound > 0.0) cfl = std::max(low, std::min(cfl, cfl_bound));
+        if (cfl_bound > 0.0) cfl = std::max(cfl_low, std::min(cfl, cfl_bound));
       }
       const bool implicit = c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit;
       StepReport report;
@@ -222,8 +221,6 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       }
       if (continuation) {
         // Pseudo-transient continuation with a physicality check (TimeSettings::cfl_adapt).
-        const double low =
-            std::min(c.time.cfl_start > 0.0 ? c.time.cfl_start : c.time.cfl, c.time.cfl);
         const bool linear_stalled = report.linear_iterations > 0 && report.linear_drop > 0.5;
         double factor = 1.0;
         if (report.relaxation < 0.1) {
@@ -233,7 +230,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         } else if (report.relaxation >= 1.0) {
           factor = 1.5;
         }
-        cfl_next = std::clamp(cfl * factor, low, c.time.cfl);
+        cfl_next = std::clamp(cfl * factor, cfl_low, c.time.cfl);
       } else if (c.time.cfl_adapt && c.time.krylov_iterations > 0 && report.linear_iterations > 0) {
         // Halved below this step's CFL when the linear residual fell by less than half, then
         // let grow by 10 % per step.
