@@ -101,6 +101,24 @@ TEST_CASE("uniform flow stays uniform on 2-D and 3-D mixed meshes, every flux", 
   }
 }
 
+namespace {
+
+/// The solver's conservative state, copied to the host.
+template <class Solver>
+std::vector<double> conservative_on_host(const Solver& solver) {
+  const auto h =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.workspace().conservative);
+  return std::vector<double>(h.data(), h.data() + h.size());
+}
+
+/// The two states are bitwise equal.
+void check_same_bits(const std::vector<double>& reference, const std::vector<double>& here) {
+  REQUIRE(reference.size() == here.size());
+  CHECK(std::memcmp(reference.data(), here.data(), here.size() * sizeof(double)) == 0);
+}
+
+}  // namespace
+
 TEMPLATE_LIST_TEST_CASE("a Sod step gives the same bits on every backend", "[unit]",
                         redyn::EnabledExecutionSpaces) {
   const std::string spec = "rectangle(nx=60,ny=3,type=mixed)";
@@ -110,15 +128,9 @@ TEMPLATE_LIST_TEST_CASE("a Sod step gives the same bits on every backend", "[uni
     using Space = decltype(space);
     dynamics::FlowSolver<2, Space, kernels::HllcFlux> solver(c, zone, kernels::HllcFlux{});
     for (int s = 0; s < 30; ++s) solver.step_time_accurate(0.8, 0.0);
-    const auto h =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.workspace().conservative);
-    return std::vector<double>(h.data(), h.data() + h.size());
+    return conservative_on_host(solver);
   };
-  const std::vector<double> reference =
-      run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>());
-  const std::vector<double> here = run(TestType());
-  REQUIRE(reference.size() == here.size());
-  CHECK(std::memcmp(reference.data(), here.data(), here.size() * sizeof(double)) == 0);
+  check_same_bits(run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>()), run(TestType()));
 }
 
 TEST_CASE("a frozen limiter keeps its values while the state changes", "[unit]") {
@@ -176,13 +188,7 @@ TEMPLATE_LIST_TEST_CASE(
           std::min(smallest_factor, solver.step_implicit(50.0 + 100.0 * s).relaxation);
     }
     CHECK(smallest_factor < 1.0);
-    const auto h =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.workspace().conservative);
-    return std::vector<double>(h.data(), h.data() + h.size());
+    return conservative_on_host(solver);
   };
-  const std::vector<double> reference =
-      run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>());
-  const std::vector<double> here = run(TestType());
-  REQUIRE(reference.size() == here.size());
-  CHECK(std::memcmp(reference.data(), here.data(), here.size() * sizeof(double)) == 0);
+  check_same_bits(run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>()), run(TestType()));
 }
