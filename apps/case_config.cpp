@@ -202,7 +202,7 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 23> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 24> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
@@ -210,6 +210,7 @@ constexpr std::array<std::string_view, 23> kTimeKeys{"mode",
                                                      "end_time",
                                                      "max_steps",
                                                      "residual_drop_orders",
+                                                     "divergence_orders",
                                                      "coefficient_tolerance",
                                                      "coefficient_window",
                                                      "scheme",
@@ -958,6 +959,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   const bool end_time_given = read(s, "end_time", time.end_time, kNonNegative);
   read(s, "max_steps", time.max_steps, IntRange{1});
   read(s, "residual_drop_orders", time.residual_drop_orders, kPositive);
+  read(s, "divergence_orders", time.divergence_orders, kPositive);
   read(s, "coefficient_tolerance", time.coefficient_tolerance, kNonNegative);
   read(s, "coefficient_window", time.coefficient_window, IntRange{1});
   read(s, "unsteady_scheme", time.unsteady_scheme, kUnsteadySchemes);
@@ -1576,6 +1578,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.number("end_time", c.time.end_time);
   out.integer("max_steps", c.time.max_steps);
   out.number("residual_drop_orders", c.time.residual_drop_orders);
+  out.number("divergence_orders", c.time.divergence_orders);
   out.number("coefficient_tolerance", c.time.coefficient_tolerance);
   out.integer("coefficient_window", c.time.coefficient_window);
   out.line("unsteady_scheme", name_of(kUnsteadySchemes, c.time.unsteady_scheme));

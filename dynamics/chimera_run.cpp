@@ -403,6 +403,21 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       record.defect_energy = defect[Dim + 1];
       result.positivity_fallbacks += report.first_order_edges;
       const double drop = relative_residuals(record, first_residual);
+      if ((!unsteady || held) && residual_diverged(drop, c.time)) {
+        // The grid and node with the largest density residual per unit volume.
+        std::size_t worst = 0;
+        kernels::NodeResidual largest;
+        for (std::size_t g = 0; g < grids; ++g) {
+          const kernels::NodeResidual r = flow.grid(g).largest_density_residual();
+          if (g == 0 || r.value > largest.value) {
+            worst = g;
+            largest = r;
+          }
+        }
+        throw DivergenceError(residual_growth_message(
+            drop, c.time,
+            "grid " + c.grids[worst].name + ", " + flow.grid(worst).describe_node(largest.node)));
+      }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;
       result.iterations = step;

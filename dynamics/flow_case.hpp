@@ -160,7 +160,12 @@ struct TimeSettings {
   bool cfl_adapt = false;
   double end_time = 0.0;  ///< unsteady: physical end time
   int max_steps = 10000;
-  double residual_drop_orders = 8.0;   ///< steady: stop when the density residual dropped this much
+  double residual_drop_orders = 8.0;  ///< steady: stop when the density residual dropped this much
+  /// Steady: stop as diverged when the density residual rose this many orders above the first
+  /// step's (an impulsive start's is the largest a converging run sees), naming the node with
+  /// the largest density residual. Catches an iteration that blows up while every state stays
+  /// physical, which the non-physical state check cannot see.
+  double divergence_orders = 3.0;
   double coefficient_tolerance = 0.0;  ///< steady: and/or coefficients vary less than this ...
   int coefficient_window = 100;        ///< ... over this many steps (0 tolerance: not used)
 

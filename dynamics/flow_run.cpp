@@ -256,6 +256,10 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       }
       result.positivity_fallbacks += report.first_order_edges;
       const double drop = relative_residuals(record, first_residual);
+      if ((!unsteady || held) && residual_diverged(drop, c.time)) {
+        throw DivergenceError(residual_growth_message(
+            drop, c.time, solver.describe_node(solver.largest_density_residual().node)));
+      }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;
       result.iterations = step;

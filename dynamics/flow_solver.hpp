@@ -567,6 +567,19 @@ class FlowSolver {
     return norms;
   }
 
+  /// \brief The node with the largest density residual per unit volume of the last residual
+  ///        evaluation (kernels::largest_density_residual).
+  kernels::NodeResidual largest_density_residual() const {
+    return kernels::largest_density_residual(m_work, m_mesh.dual_volumes, m_mesh.node_count);
+  }
+  /// \brief "node N (x = .., y = .., z = ..)": where a diagnostic points (the solver's node
+  ///        index and the node's coordinates).
+  std::string describe_node(Index node) const {
+    const auto& x = m_zone.zone.coordinates[node];
+    return "node " + std::to_string(node) + " (x = " + std::to_string(x.x) +
+           ", y = " + std::to_string(x.y) + ", z = " + std::to_string(x.z) + ")";
+  }
+
   /// \brief Pressure force and moment over the load patches (primitives must be current).
   kernels::Wrench loads() const {
     return kernels::integrate_wall_loads(m_mesh, m_work, m_load_ranges, m_freestream.p,
@@ -887,10 +900,8 @@ class FlowSolver {
   void check_state() const {
     const Index bad = kernels::first_invalid_node(m_work, m_mesh.node_count, m_gas);
     if (bad < 0) return;
-    const auto& x = m_zone.zone.coordinates[bad];
-    throw DivergenceError("non-physical state (NaN, or density or pressure <= 0) at node " +
-                          std::to_string(bad) + " (x = " + std::to_string(x.x) +
-                          ", y = " + std::to_string(x.y) + ", z = " + std::to_string(x.z) + ")");
+    throw DivergenceError("non-physical state (NaN, or density or pressure <= 0) at " +
+                          describe_node(bad));
   }
 
   FlowCase m_case;

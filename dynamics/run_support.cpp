@@ -59,6 +59,18 @@ double relative_residuals(StepRecord& record, std::vector<double>& first) {
                                            : std::numeric_limits<double>::infinity();
 }
 
+bool residual_diverged(double drop, const TimeSettings& time) {
+  return -drop >= time.divergence_orders;
+}
+
+std::string residual_growth_message(double drop, const TimeSettings& time,
+                                    const std::string& where) {
+  return fmt::format(
+      "the density residual rose {:.2f} orders above the first step's (time.divergence_orders "
+      "{:g}); the largest is at {}",
+      -drop, time.divergence_orders, where);
+}
+
 std::string progress_head(const StepRecord& record, double drop) {
   std::string line = fmt::format("step {:6d}  t {:.5g}  res {:.3e} ({:+.2f})", record.step,
                                  record.time, record.residual[0], -drop);

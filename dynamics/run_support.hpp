@@ -37,6 +37,14 @@ std::string format_duration(double seconds);
 ///        residual dropped (infinity for an exact zero).
 double relative_residuals(StepRecord& record, std::vector<double>& first);
 
+/// \brief True when an iteration's density residual rose at least time.divergence_orders
+///        above its first step's (`drop` is relative_residuals()'s, negative for a rise).
+bool residual_diverged(double drop, const TimeSettings& time);
+
+/// \brief The message of residual_diverged(), naming `where` the largest density residual is.
+std::string residual_growth_message(double drop, const TimeSettings& time,
+                                    const std::string& where);
+
 /// \brief The start of a progress line: step, time, density residual and its drop, the first
 ///        two coefficients.
 std::string progress_head(const StepRecord& record, double drop);

@@ -4,6 +4,7 @@
 ///        outgoing fluxes, dU/dt = -R/V) and these vector updates.
 
 #include "kernels/flow_workspace.hpp"
+#include "kernels/view_arguments.hpp"
 
 namespace redyn::kernels {
 
@@ -50,6 +51,42 @@ Index first_invalid_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_coun
       },
       Kokkos::Min<Index>(first));
   return first < node_count ? first : -1;
+}
+
+/// \brief A node and its density residual per unit volume |R_rho| / V.
+struct NodeResidual {
+  Index node = -1;
+  double value = 0.0;
+};
+
+/// \brief The node with the largest |R_rho| / V (where a diverging iteration blows up first):
+///        the maximum, then the smallest node index holding it; both reductions are exact, so
+///        every backend and thread count names the same node. -1 for an empty mesh.
+template <int Dim, class ExecSpace>
+NodeResidual largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
+                                      const ViewArgument<const double*, ExecSpace>& volumes,
+                                      Index node_count) {
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  const auto r = w.residual;
+  NodeResidual largest;
+  double value = 0.0;
+  Kokkos::parallel_reduce(
+      "kernels::largest_density_residual", Policy(0, node_count),
+      KOKKOS_LAMBDA(const Index i, double& m) {
+        const double x = compat::abs(r(i, 0) / volumes(i));
+        m = x > m ? x : m;
+      },
+      Kokkos::Max<double>(value));
+  Index node = node_count;
+  Kokkos::parallel_reduce(
+      "kernels::largest_density_residual_node", Policy(0, node_count),
+      KOKKOS_LAMBDA(const Index i, Index& m) {
+        if (compat::abs(r(i, 0) / volumes(i)) == value && i < m) m = i;
+      },
+      Kokkos::Min<Index>(node));
+  largest.node = node < node_count ? node : -1;
+  largest.value = value;
+  return largest;
 }
 
 /// \brief Smallest local time step (the global step of time-accurate runs): exact, so

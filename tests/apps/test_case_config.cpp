@@ -52,7 +52,7 @@ numerics: {flux: ausm+up, entropy_fix: 0.2, linear_wave_fix: 0.05, order: 1, gra
            venkatakrishnan_length: 0.25, first_order_steps: 40, freeze_limiter_after: 300,
            wang_epsilon: 0.02, wall_pressure: reflection}
 time: {mode: unsteady, cfl: 0.5, cfl_start: 0.1, cfl_ramp_steps: 50, end_time: 0.2,
-       max_steps: 500, residual_drop_orders: 6, coefficient_tolerance: 1e-6,
+       max_steps: 500, residual_drop_orders: 6, divergence_orders: 4, coefficient_tolerance: 1e-6,
        coefficient_window: 20, scheme: implicit, implicit_sweeps: 5, max_relative_change: 0.3,
        relaxation: uniform, krylov_iterations: 12, krylov_tolerance: 0.05, cfl_adapt: true}
 loads: {patches: [wall, plane], reference_area: 2, reference_length: 0.5,
@@ -188,6 +188,7 @@ TEST_CASE("A case with every key parses to the expected settings") {
   CHECK(c.time.end_time == 0.2);
   CHECK(c.time.max_steps == 500);
   CHECK(c.time.residual_drop_orders == 6.0);
+  CHECK(c.time.divergence_orders == 4.0);
   CHECK(c.time.coefficient_tolerance == 1e-6);
   CHECK(c.time.coefficient_window == 20);
   CHECK(c.time.steady_scheme == TimeSettings::SteadyScheme::Implicit);
@@ -296,6 +297,7 @@ TEST_CASE("parse(resolved(c)) == c") {
                             "end_time:",
                             "max_steps:",
                             "residual_drop_orders:",
+                            "divergence_orders: 4",
                             "coefficient_tolerance: 1e-06",
                             "coefficient_window:",
                             "scheme: implicit",
@@ -647,6 +649,10 @@ std::vector<BadCase> bad_cases() {
        kValid + "time: {residual_drop_orders: 0}\n",
        3,
        {"key 'time.residual_drop_orders'", "must be > 0"}},
+      {"negative divergence orders",
+       kValid + "time: {divergence_orders: -1}\n",
+       3,
+       {"key 'time.divergence_orders'", "must be > 0"}},
       {"negative interval",
        kValid + "output: {solution_interval: -1}\n",
        3,

@@ -158,9 +158,51 @@ output: {progress: never}
                 fail(f"the last good solution's {name} is not finite and positive")
 
 
+def check_residual_growth(tmp):
+    """A steady implicit iteration beyond the CFL its Jacobian bounds (coarse NACA 0012, M 0.5,
+    second order, CFL 200 from the first step) blows up with every state physical: its density
+    residual rises from 112 to 7500 (1.83 orders) and stays there. Without the check it runs to
+    max_steps and exits 0; with time.divergence_orders 1 it must stop as diverged with exit 1,
+    one error line naming the rise and the node with the largest residual, on 1 and 2 threads
+    alike, and leave a last good solution."""
+    case = os.path.join(tmp, "growing.yaml")
+    with open(case, "w") as f:
+        f.write("""name: growing
+mesh: "naca(digits=0012,level=coarse)"
+freestream: {mach: 0.5, alpha_deg: 1.25}
+boundaries: {wall: {type: slip_wall}, farfield: {type: farfield}}
+numerics: {flux: roe, order: 2, gradient: green_gauss, limiter: none}
+time: {mode: steady, scheme: implicit, implicit_sweeps: 4, cfl: 200, max_steps: 100,
+       residual_drop_orders: 12, divergence_orders: 1}
+output: {progress: never}
+""")
+    messages = []
+    for threads in (1, 2):
+        out = os.path.join(tmp, f"growing{threads}")
+        r = run("run", case, "-o", out, threads=threads)
+        lines = [l for l in r.stderr.splitlines() if l.strip()]
+        if r.returncode != 1 or len(lines) != 1:
+            fail(f"growing run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+        for needle in ("redyn: error:", "growing.yaml: step ", "density residual rose",
+                       "time.divergence_orders 1", "the largest is at node ", "(x = ",
+                       "last good solution is in"):
+            if needle not in lines[0]:
+                fail(f"'{needle}' not in {lines[0]!r}")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
+            fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
+        if not os.path.exists(os.path.join(out, "solution.cgns")):
+            fail("no last good solution.cgns")
+        messages.append(lines[0].replace(out, "OUT"))
+    if messages[0] != messages[1]:
+        fail(f"1 and 2 threads stop differently: {messages}")
+
+
 with tempfile.TemporaryDirectory() as tmp:
     {"json_report": check_json_report,
      "divergence": lambda: check_divergence(tmp),
+     "residual_growth": lambda: check_residual_growth(tmp),
      "threads_identical": check_threads_identical,
      "generate_cgnscheck": lambda: check_generate_passes_cgnscheck(tmp),
      "bad_inputs": lambda: check_bad_inputs(tmp)}[case]()
