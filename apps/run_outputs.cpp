@@ -219,6 +219,9 @@ void write_chimera_summary(const std::string& path, const dynamics::FlowCase& c,
   chimera["grids"] = grids;
   chimera["seconds"] = r.chimera_seconds;
   chimera["fraction_of_run"] = r.wall_seconds > 0.0 ? r.chimera_seconds / r.wall_seconds : 0.0;
+  chimera["residual_seconds"] = r.residual_seconds;
+  chimera["fraction_of_residual"] =
+      r.residual_seconds > 0.0 ? r.chimera_seconds / r.residual_seconds : 0.0;
   nlohmann::ordered_json interfaces = nlohmann::ordered_json::array();
   for (const auto& i : r.chimera_report.interfaces) {
     nlohmann::ordered_json e;

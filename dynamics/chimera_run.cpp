@@ -171,8 +171,20 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
     });
     for (std::size_t g = 0; g < grids; ++g) flow.grid(g).invert_implicit_blocks();
   };
+  // The grids' own residual evaluations, timed apart (fenced) so that summary.json can give
+  // the Chimera work as a share of the residual time.
+  const auto residual_timed = [&](const auto& work) {
+    timed(result.residual_seconds, [&] {
+      work();
+      Kokkos::fence();
+    });
+  };
   const auto evaluate_all = [&](double cfl, bool update_time_step) {
-    for (std::size_t g = 0; g < grids; ++g) flow.grid(g).evaluate_residual(cfl, update_time_step);
+    residual_timed([&] {
+      for (std::size_t g = 0; g < grids; ++g) {
+        flow.grid(g).evaluate_residual(cfl, update_time_step);
+      }
+    });
     add_interface_fluxes();
   };
   // L2 over the nodes of all grids.
@@ -235,8 +247,10 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       if (held || (!unsteady && implicit)) {
         const auto t0 = Clock::now();
         std::vector<StepReport> parts;
-        for (std::size_t g = 0; g < grids; ++g)
-          parts.push_back(flow.grid(g).implicit_residual(cfl));
+        residual_timed([&] {
+          for (std::size_t g = 0; g < grids; ++g)
+            parts.push_back(flow.grid(g).implicit_residual(cfl));
+        });
         merge_residuals();
         implicit_blocks(false);
         for (std::size_t g = 0; g < grids; ++g) {
@@ -326,9 +340,11 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
           kernels::Wrench w;
           std::vector<double> total(Dim + 2, 0.0);
           std::vector<InnerReport> parts;
-          for (std::size_t g = 0; g < grids; ++g) {
-            parts.push_back(flow.grid(g).inner_residual(c.time.inner_cfl));
-          }
+          residual_timed([&] {
+            for (std::size_t g = 0; g < grids; ++g) {
+              parts.push_back(flow.grid(g).inner_residual(c.time.inner_cfl));
+            }
+          });
           merge_residuals();
           implicit_blocks(true);
           for (std::size_t g = 0; g < grids; ++g) {

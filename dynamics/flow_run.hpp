@@ -131,6 +131,7 @@ struct RunResult {
   // Chimera cases: seconds in the Chimera work (overlaps, hole cut and donor search, eq. (1),
   // fringe interpolation, interface fluxes) and the last step's report.
   double chimera_seconds = 0.0;
+  double residual_seconds = 0.0;  ///< Chimera cases: seconds in the grids' residual evaluations
   chimera::ChimeraStepReport chimera_report;
   std::optional<PeriodicityCheck> periodicity;  ///< the last check (motion.periodicity)
 };

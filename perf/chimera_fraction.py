@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Share of a Chimera run spent in the Chimera layer (summary.json chimera.fraction_of_run:
+"""Share of a Chimera run spent in the Chimera layer (summary.json chimera.fraction_of_run and,
+against the grids' residual evaluations, chimera.fraction_of_residual:
 overlap updates after every motion, eq. (1) / sliding and closure fluxes / fringe
 interpolation after every update) for the rotating_freestream_* cases (inner grid pitching
 every stage) at 1, 2 and 4 times the resolution in each direction, and for the fixed
@@ -47,7 +48,8 @@ def run(case, factor, tmp):
     receivers = sum(o.get("receivers", 0) for o in c.get("overset", []))
     print(f"{case:40s} x{factor}  {s['nodes']:7d} nodes  {entries:5d} interface entries  "
           f"{receivers:5d} receivers  {s['iterations']:4d} steps  {s['wall_seconds']:7.2f} s  "
-          f"Chimera {c['seconds']:6.3f} s = {100 * c['fraction_of_run']:5.2f}%", flush=True)
+          f"Chimera {c['seconds']:6.3f} s = {100 * c['fraction_of_run']:5.2f}% of the run, "
+          f"{100 * c['fraction_of_residual']:5.2f}% of the residual time", flush=True)
 
 
 print(f"# {subprocess.run(['git', '-C', root, 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True).stdout.strip()}, "
