@@ -20,6 +20,7 @@ FlowCase grid_case(const FlowCase& c, std::size_t grid) {
   out.grids.clear();
   out.chimera = {};
   out.mesh = g.mesh;
+  out.grid_name = g.name;
   out.boundaries = g.boundaries;
   out.boundaries_key = "grids." + g.name + ".boundaries";
   const auto couple = [&](const std::string& patch, BoundarySettings::Kind kind,

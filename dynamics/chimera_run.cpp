@@ -430,9 +430,8 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
             largest = r;
           }
         }
-        throw DivergenceError(residual_growth_message(
-            drop, c.time,
-            "grid " + c.grids[worst].name + ", " + flow.grid(worst).describe_node(largest.node)));
+        throw DivergenceError(
+            residual_growth_message(drop, c.time, flow.grid(worst).describe_node(largest.node)));
       }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;
@@ -474,7 +473,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
     }
     if (result.stop_reason.empty()) result.stop_reason = "maximum number of steps reached";
   } catch (const DivergenceError& e) {
-    // Name the grid: each solver's message has its node and coordinates.
+    // Each solver's message names its grid, node and coordinates (FlowSolver::describe_node).
     result.error = fmt::format("step {}: {}", step, e.what());
     result.stop_reason = "diverged";
     for (std::size_t g = 0; g < grids; ++g) flow.grid(g).restore_last_good_state();

@@ -346,6 +346,9 @@ struct FlowCase {
   std::string name = "case";
   std::string source;  ///< the case file (for messages)
   std::string mesh;    ///< mesh file or generator spec
+  /// The Chimera grid a per-grid case integrates (dynamics/chimera_flow.hpp grid_case), named
+  /// in the solver's messages; empty for a single-grid case.
+  std::string grid_name;
   bool renumber = true;
   GasSettings gas;
   FreestreamSettings freestream;

@@ -572,12 +572,13 @@ class FlowSolver {
   kernels::NodeResidual largest_density_residual() const {
     return kernels::largest_density_residual(m_work, m_mesh.dual_volumes, m_mesh.node_count);
   }
-  /// \brief "node N (x = .., y = .., z = ..)": where a diagnostic points (the solver's node
-  ///        index and the node's coordinates).
+  /// \brief "[grid G, ]node N (x = .., y = .., z = ..)": where a diagnostic points (the
+  ///        Chimera grid, the solver's node index and the node's coordinates).
   std::string describe_node(Index node) const {
     const auto& x = m_zone.zone.coordinates[node];
-    return "node " + std::to_string(node) + " (x = " + std::to_string(x.x) +
-           ", y = " + std::to_string(x.y) + ", z = " + std::to_string(x.z) + ")";
+    return (m_case.grid_name.empty() ? "" : "grid " + m_case.grid_name + ", ") + "node " +
+           std::to_string(node) + " (x = " + std::to_string(x.x) + ", y = " + std::to_string(x.y) +
+           ", z = " + std::to_string(x.z) + ")";
   }
 
   /// \brief Pressure force and moment over the load patches (primitives must be current).

@@ -66,7 +66,7 @@ bool residual_diverged(double drop, const TimeSettings& time) {
 std::string residual_growth_message(double drop, const TimeSettings& time,
                                     const std::string& where) {
   return fmt::format(
-      "the density residual rose {:.2f} orders above the first step's (time.divergence_orders "
+      "the density residual rose {:.3g} orders above the first step's (time.divergence_orders "
       "{:g}); the largest is at {}",
       -drop, time.divergence_orders, where);
 }

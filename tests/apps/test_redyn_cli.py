@@ -164,7 +164,7 @@ def check_residual_growth(tmp):
     residual rises from 112 to 7500 (1.83 orders) and stays there. Without the check it runs to
     max_steps and exits 0; with time.divergence_orders 1 it must stop as diverged with exit 1,
     one error line naming the rise and the node with the largest residual, on 1 and 2 threads
-    alike, and leave a last good solution."""
+    alike, and leave a last good solution. On several grids the message names the grid."""
     case = os.path.join(tmp, "growing.yaml")
     with open(case, "w") as f:
         f.write("""name: growing
@@ -197,6 +197,39 @@ output: {progress: never}
         messages.append(lines[0].replace(out, "OUT"))
     if messages[0] != messages[1]:
         fail(f"1 and 2 threads stop differently: {messages}")
+    # Chimera: the message names the grid. A Mach 20 ramp on two grids (eq. (1)) whose density
+    # residual rises from its first step to the second: with a threshold of 1e-6 orders the
+    # run stops at step 2, naming the downstream grid's outflow corner.
+    case = os.path.join(tmp, "growing_chimera.yaml")
+    with open(case, "w") as f:
+        f.write("""name: growing_chimera
+grids:
+  - name: upstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
+    boundaries: {inflow: {type: supersonic_inflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+  - name: downstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=25,type=quad,x_begin=0.6)"
+    boundaries: {outflow: {type: supersonic_outflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+chimera:
+  interfaces:
+    - {name: cut, a: {grid: upstream, patch: interface}, b: {grid: downstream, patch: interface},
+       coupling: extrapolation}
+freestream: {mach: 20, alpha_deg: 0}
+numerics: {flux: ausm+up, order: 1}
+time: {mode: steady, cfl: 0.8, max_steps: 30, divergence_orders: 0.000001}
+output: {progress: never}
+""")
+    out = os.path.join(tmp, "growing_chimera")
+    r = run("run", case, "-o", out, threads=1)
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    if r.returncode != 1 or len(lines) != 1:
+        fail(f"growing Chimera run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+    for needle in ("growing_chimera.yaml: step 2: ", "density residual rose",
+                   "the largest is at grid downstream, node ", "(x = 1.000000"):
+        if needle not in lines[0]:
+            fail(f"'{needle}' not in {lines[0]!r}")
 
 
 with tempfile.TemporaryDirectory() as tmp:
