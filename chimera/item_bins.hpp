@@ -7,10 +7,12 @@
 /// largest half extent of any item (`reach`), so every item whose bounding box meets the query
 /// box is visited, each once. The bin layout (counts per direction) is fixed when the bins are
 /// made; each rebuild takes the current bounding box of the centroids, so the bins stretch with
-/// a rotating grid and nothing is allocated per step. Rebuild: count per bin (atomic increments:
-/// the counts do not depend on the order), exclusive scan, fill (atomic cursor), then each bin's
-/// items are sorted by index, so the result is the same bits on every backend and thread count.
+/// a rotating grid and nothing is allocated per step. Rebuild: the extents (one reduction, or
+/// given by the kernel that computed the centroids), count per bin (atomic increments: the counts
+/// do not depend on the order), exclusive scan, fill (atomic cursor), then each bin's items are
+/// sorted by index, so the result is the same bits on every backend and thread count.
 
+#include "chimera/item_extents.hpp"
 #include "chimera/small_vector.hpp"
 #include "mesh/element_type.hpp"
 
@@ -122,39 +124,40 @@ void choose_bin_dims(const double (&extent)[Dim], double size, long max_bins, in
   }
 }
 
-/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` and half extents
-///        `half_extent(i, :)` (Views in ExecSpace's memory; n <= capacity).
+/// \brief Extents of items 0..n-1 with centroids `centroid(i, :)` and half extents
+///        `half_extent(i, :)`: one reduction for all 3 * Dim numbers.
+template <int Dim, class ExecSpace, class VectorView>
+ItemExtents<Dim> item_extents(Index n, const VectorView& centroid, const VectorView& half_extent) {
+  ItemExtents<Dim> e;
+  Kokkos::parallel_reduce(
+      "chimera::bins_extents", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(const Index i, ItemExtents<Dim>& m) {
+        for (int k = 0; k < Dim; ++k) {
+          m.add(k, centroid(i, k), half_extent(i, k));
+        }
+      },
+      ItemExtentsReducer<Dim, Kokkos::HostSpace>(e));
+  return e;
+}
+
+/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` whose extents
+///        (item_extents() of these items) are `extents` (Views in ExecSpace's memory;
+///        n <= capacity). The per-bin cursor is zero between rebuilds: the offsets scan clears
+///        it after reading the counts and the sort after the fill, so no fill kernel runs.
 template <int Dim, class ExecSpace, class VectorView>
 void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView& centroid,
-                       const VectorView& half_extent) {
+                       const ItemExtents<Dim>& extents) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   bins.item_count = n;
   for (int k = 0; k < Dim; ++k) {
-    double lo = 0.0, hi = 0.0, reach = 0.0;
-    Kokkos::parallel_reduce(
-        "chimera::bins_lower", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = m < centroid(i, k) ? m : centroid(i, k); },
-        Kokkos::Min<double>(lo));
-    Kokkos::parallel_reduce(
-        "chimera::bins_upper", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = m > centroid(i, k) ? m : centroid(i, k); },
-        Kokkos::Max<double>(hi));
-    Kokkos::parallel_reduce(
-        "chimera::bins_reach", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) {
-          m = m > half_extent(i, k) ? m : half_extent(i, k);
-        },
-        Kokkos::Max<double>(reach));
-    if (n == 0) {
-      lo = hi = reach = 0.0;
-    }
+    const double lo = n == 0 ? 0.0 : extents.lower[k];
+    const double hi = n == 0 ? 0.0 : extents.upper[k];
     const double width = hi - lo;
     bins.lower[k] = lo;
     bins.inverse_size[k] = width > 0.0 ? bins.dims[k] / width : 0.0;
-    bins.reach[k] = reach;
+    bins.reach[k] = n == 0 ? 0.0 : extents.reach[k];
   }
   const ItemBins<Dim, ExecSpace> b = bins;
-  Kokkos::deep_copy(b.cursor, 0);
   Kokkos::parallel_for(
       "chimera::bins_count", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.bin_of(load_point<Dim>(centroid, i));
@@ -167,13 +170,13 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
         const Index count = b.cursor(bin);
         if (final) {
           b.offsets(bin) = sum;
+          b.cursor(bin) = 0;  // the fill's cursor (each pass reads only its own bin)
         }
         sum += count;
         if (final && bin + 1 == b.bin_count) {
           b.offsets(b.bin_count) = sum;
         }
       });
-  Kokkos::deep_copy(b.cursor, 0);
   Kokkos::parallel_for(
       "chimera::bins_fill", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.item_bin(i);
@@ -191,7 +194,16 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
           }
           b.items(t) = v;
         }
+        b.cursor(bin) = 0;  // zero for the next rebuild's count
       });
+}
+
+/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` and half extents
+///        `half_extent(i, :)` (Views in ExecSpace's memory; n <= capacity).
+template <int Dim, class ExecSpace, class VectorView>
+void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView& centroid,
+                       const VectorView& half_extent) {
+  rebuild_item_bins(bins, n, centroid, item_extents<Dim, ExecSpace>(n, centroid, half_extent));
 }
 
 }  // namespace redyn::chimera
