@@ -161,14 +161,15 @@ InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>&
     update_interface_side_geometry(c.side_a, x_a);
   }
   if (what.side_b_moved) {
-    update_interface_side_geometry(c.side_b, x_b);
+    // Side B's bins follow its pieces, laid out from the extents its geometry kernel reduced.
+    const ItemExtents<Dim> extents = update_interface_side_geometry(c.side_b, x_b);
+    rebuild_item_bins(c.bins_b, c.side_b.piece_count, c.side_b.piece_centroid, extents);
   }
   InterfaceReport& r = c.last;
   if (r.name != c.name) {
     r.name = c.name;
   }
-  r.reallocated = compute_interface_overlap(c.overlap, c.side_a, c.side_b, c.bins_b, c.settings,
-                                            what.side_b_moved);
+  r.reallocated = compute_interface_overlap(c.overlap, c.side_a, c.side_b, c.bins_b, c.settings);
   if (c.sub_flux.extent(0) < static_cast<std::size_t>(c.overlap.capacity)) {
     c.sub_flux = decltype(c.sub_flux)("chimera::" + c.name + "::sub_flux", c.overlap.capacity);
     r.reallocated = true;

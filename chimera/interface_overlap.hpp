@@ -27,7 +27,8 @@
 /// the previous updates; an overflow falls back to a fill pass that evaluates them again), an
 /// exclusive scan places them: the sub-faces are ordered by side-A piece, then bin, then side-B
 /// piece, the same on every backend. Side B's per-entry list is a counting sort of the
-/// sub-faces by side-B entry, sorted within each entry by sub-face index.
+/// sub-faces by side-B entry (counted in the overlap pass, placed by the same scan, filled
+/// while side A places its sub-faces), sorted within each entry by sub-face index.
 
 #include "chimera/interface_side.hpp"
 #include "chimera/item_bins.hpp"
@@ -216,9 +217,7 @@ struct InterfaceOverlap {
 
   Index capacity = 0;
   Index sub_face_count = 0;
-  /// Sub-faces of side-A piece p: piece_offsets(p) .. piece_offsets(p+1). Two more slots:
-  /// piece_offsets(piece_count + 1) counts the pieces whose overlaps outgrew their staging
-  /// slots in the last update (0 otherwise; see stage_capacity).
+  /// Sub-faces of side-A piece p: piece_offsets(p) .. piece_offsets(p+1).
   View<Index*> piece_offsets;
   /// Sub-faces of side-A entry i: entry_offsets_a(i) .. entry_offsets_a(i+1) (contiguous).
   View<Index*> entry_offsets_a;
@@ -249,9 +248,6 @@ struct InterfaceOverlap {
   View<Index*> stage_piece_b;
   View<double*> stage_area;
   View<double* [Dim]> stage_centroid;
-  /// Host copy of piece_offsets(piece_count .. piece_count + 1): the sub-face total and the
-  /// overflow count, brought back together (the update's one host round trip).
-  typename View<Index*>::HostMirror totals_host;
 };
 
 namespace detail {
@@ -290,42 +286,103 @@ InterfaceOverlap<Dim, ExecSpace> make_interface_overlap(const InterfaceSide<Dim,
   InterfaceOverlap<Dim, ExecSpace> o;
   const std::string l = "chimera::overlap";
   using O = InterfaceOverlap<Dim, ExecSpace>;
-  o.piece_offsets = typename O::template View<Index*>(l + "::piece_offsets", a.piece_count + 2);
+  o.piece_offsets = typename O::template View<Index*>(l + "::piece_offsets", a.piece_count + 1);
   o.entry_offsets_a = typename O::template View<Index*>(l + "::entry_offsets_a", a.entry_count + 1);
   o.entry_offsets_b = typename O::template View<Index*>(l + "::entry_offsets_b", b.entry_count + 1);
   o.count_b = typename O::template View<Index*>(l + "::count_b", b.entry_count);
   o.cursor_b = typename O::template View<Index*>(l + "::cursor_b", b.entry_count);
   o.covered_a = typename O::template View<double*>(l + "::covered_a", a.entry_count);
   o.covered_b = typename O::template View<double*>(l + "::covered_b", b.entry_count);
-  o.totals_host = typename O::template View<Index*>::HostMirror(l + "::totals_host", 2);
   detail::allocate_sub_faces(o, 0);
   detail::allocate_staging(o, a.piece_count, 0);
   return o;
 }
 
+namespace detail {
+/// Both exclusive scans of an update in one launch: side A's piece offsets (piece p's count in
+/// piece_offsets(p + 1), scanned in place into piece_offsets(0 .. np)) and side B's entry offsets
+/// (entry j's count in count_b(j), into entry_offsets_b(0 .. nb)), with the pieces whose count
+/// outgrew their staging slots counted on the way. Each index reads only its own counts, so the
+/// scans do not interfere; integer sums, the same on every backend. The scan's total (the
+/// sub-face count and the overflow count) is the update's one host round trip.
+template <class IndexView>
+struct OverlapOffsetsScan {
+  struct value_type {
+    Index a;         ///< side-A sub-faces (the sub-face total)
+    Index b;         ///< side-B sub-faces (the same total)
+    Index overflow;  ///< pieces with more overlaps than staging slots
+  };
+  IndexView piece_offsets, count_b, entry_offsets_b;
+  Index np = 0, nb = 0, slots = 0;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& v) const {
+    v.a = 0;
+    v.b = 0;
+    v.overflow = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type& d, const value_type& s) const {
+    d.a += s.a;
+    d.b += s.b;
+    d.overflow += s.overflow;
+  }
+  // Kokkos 3.4's backends join through volatile references as well.
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& d, const volatile value_type& s) const {
+    d.a = d.a + s.a;  // (compound assignment to volatile is deprecated in C++20)
+    d.b = d.b + s.b;
+    d.overflow = d.overflow + s.overflow;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const Index i, value_type& sum, const bool final) const {
+    if (i <= np) {
+      const Index count = i == 0 ? 0 : piece_offsets(i);
+      sum.a += count;
+      sum.overflow += count > slots ? 1 : 0;
+      if (final) {
+        piece_offsets(i) = sum.a;
+      }
+    }
+    if (i < nb) {
+      const Index count = count_b(i);
+      if (final) {
+        entry_offsets_b(i) = sum.b;
+      }
+      sum.b += count;
+      if (final && i + 1 == nb) {
+        entry_offsets_b(nb) = sum.b;
+      }
+    } else if (final && i == 0) {
+      entry_offsets_b(0) = 0;  // no side-B entries
+    }
+  }
+};
+}  // namespace detail
+
 /// \brief Recomputes the sub-faces of sides A and B, whose geometry must be current
-///        (update_interface_side_geometry). Side B's bins are rebuilt here unless
-///        `rebuild_bins` is false, which the caller may say only when side B's geometry has not
-///        changed since the last rebuild (its grid did not move). Returns true when the
-///        sub-face arrays or the staging had to grow (the only allocations; capacity_factor
-///        times the count, so on the first call and rarely after).
+///        (update_interface_side_geometry), with side B's bins current (rebuilt after side B
+///        moved). Returns true when the sub-face arrays or the staging had to grow (the only
+///        allocations; capacity_factor times the count, so on the first call and rarely after).
+///        Four kernels and one host round trip (the scan's total) per update: the overlap pass
+///        also counts side B's sub-faces per entry, one scan places both sides, side A's
+///        placement fills side B's lists, and side B's sort closes the update.
 template <int Dim, class ExecSpace>
 bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
                                const InterfaceSide<Dim, ExecSpace>& a,
                                const InterfaceSide<Dim, ExecSpace>& b,
-                               ItemBins<Dim, ExecSpace>& bins_b, const OverlapSettings& settings,
-                               bool rebuild_bins = true) {
+                               const ItemBins<Dim, ExecSpace>& bins_b,
+                               const OverlapSettings& settings) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  if (rebuild_bins) {
-    rebuild_item_bins(bins_b, b.piece_count, b.piece_centroid, b.piece_half_extent);
-  }
   const ItemBins<Dim, ExecSpace> bins = bins_b;
   const OverlapSettings s = settings;
   const Index np = a.piece_count;
+  const Index nb = b.entry_count;
   bool grew = false;
+  using Scan = detail::OverlapOffsetsScan<Kokkos::View<Index*, typename ExecSpace::memory_space>>;
+  typename Scan::value_type totals;
   {
-    // The one overlap pass: every candidate pair evaluated once, the overlaps staged per piece.
+    // The one overlap pass: every candidate pair evaluated once, the overlaps staged per piece,
+    // and counted per side-B entry for side B's counting sort (integer atomics:
+    // order-independent).
     const auto offsets = overlap.piece_offsets;
+    const auto count_b = overlap.count_b;
     const auto stage_piece_b = overlap.stage_piece_b;
     const auto stage_area = overlap.stage_area;
     const auto stage_centroid = overlap.stage_centroid;
@@ -350,29 +407,25 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
                   }
                 }
                 ++count;
+                Kokkos::atomic_add(&count_b(b.piece_entry(q)), Index(1));
               }
               return false;
             });
           }
           offsets(p + 1) = count;
-          if (count > slots) {
-            Kokkos::atomic_add(&offsets(np + 1), Index(1));
-          }
         });
-    Kokkos::parallel_scan(
-        "chimera::overlap_offsets", Policy(0, np + 1),
-        KOKKOS_LAMBDA(const Index p, Index& sum, const bool final) {
-          const Index count = p == 0 ? 0 : offsets(p);
-          sum += count;
-          if (final) {
-            offsets(p) = sum;
-          }
-        });
+    Scan scan;
+    scan.piece_offsets = offsets;
+    scan.count_b = count_b;
+    scan.entry_offsets_b = overlap.entry_offsets_b;
+    scan.np = np;
+    scan.nb = nb;
+    scan.slots = slots;
+    Kokkos::parallel_scan("chimera::overlap_offsets", Policy(0, np + 1 > nb ? np + 1 : nb), scan,
+                          totals);
   }
-  Kokkos::deep_copy(overlap.totals_host,
-                    Kokkos::subview(overlap.piece_offsets, std::make_pair(np, np + 2)));
-  const Index total = overlap.totals_host(0);
-  const bool staged = overlap.totals_host(1) == 0;
+  const Index total = totals.a;
+  const bool staged = totals.overflow == 0;
   if (total > overlap.capacity) {
     detail::allocate_sub_faces(
         overlap, static_cast<Index>(settings.capacity_factor * static_cast<double>(total)) + 16);
@@ -409,7 +462,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   }
   // Side A, per entry (entries own contiguous pieces, pieces own contiguous sub-faces): the
   // staged overlaps into place with their entries and area vectors, the covered measure, and
-  // the side-B counts of the counting sort (integer atomics: order-independent).
+  // each sub-face into its side-B entry's list (atomic cursor; the lists are sorted below).
   const Index slots = o.stage_capacity;
   Kokkos::parallel_for(
       "chimera::overlap_entries_a", Policy(0, a.entry_count + 1), KOKKOS_LAMBDA(const Index i) {
@@ -441,7 +494,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
               o.sub_area_vector(t, k) = area * a.piece_area_vector(p, k) / lp;
             }
             covered += area;
-            Kokkos::atomic_add(&o.count_b(j), Index(1));
+            o.by_b(o.entry_offsets_b(j) + Kokkos::atomic_fetch_add(&o.cursor_b(j), Index(1))) = t;
           }
         }
         o.covered_a(i) = covered;
@@ -456,34 +509,13 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
           m = m > n ? m : n;
         },
         Kokkos::Max<Index>(largest));
-    Kokkos::deep_copy(Kokkos::subview(overlap.piece_offsets, np + 1), Index(0));
     detail::allocate_staging(
         overlap, np,
         static_cast<Index>(settings.capacity_factor * static_cast<double>(largest)) + 1);
     grew = true;
   }
-  // Side B: counting sort of the sub-faces by side-B entry, each entry's list sorted.
-  const Index nb = b.entry_count;
-  Kokkos::parallel_scan(
-      "chimera::overlap_offsets_b", Policy(0, nb),
-      KOKKOS_LAMBDA(const Index j, Index& sum, const bool final) {
-        const Index count = o.count_b(j);
-        if (final) {
-          o.entry_offsets_b(j) = sum;
-        }
-        sum += count;
-        if (final && j + 1 == nb) {
-          o.entry_offsets_b(nb) = sum;
-        }
-      });
-  if (nb == 0) {
-    Kokkos::deep_copy(o.entry_offsets_b, 0);
-  }
-  Kokkos::parallel_for(
-      "chimera::overlap_fill_b", Policy(0, total), KOKKOS_LAMBDA(const Index t) {
-        const Index j = o.sub_entry_b(t);
-        o.by_b(o.entry_offsets_b(j) + Kokkos::atomic_fetch_add(&o.cursor_b(j), Index(1))) = t;
-      });
+  // Side B: each entry's list sorted by sub-face index (the order does not depend on the
+  // atomics above), its covered measure summed in that order.
   Kokkos::parallel_for(
       "chimera::overlap_sort_b", Policy(0, nb), KOKKOS_LAMBDA(const Index j) {
         const Index first = o.entry_offsets_b(j), last = o.entry_offsets_b(j + 1);

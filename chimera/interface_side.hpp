@@ -5,6 +5,7 @@
 ///        geometry, recomputed from the grid's coordinates after every motion.
 
 #include "chimera/interface_topology.hpp"
+#include "chimera/item_extents.hpp"
 #include "chimera/small_vector.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -110,10 +111,15 @@ InterfaceSide<Dim, ExecSpace> make_interface_side(const InterfaceTopology& t,
 }
 
 /// \brief Recomputes every piece polygon, area vector, centroid, extent and every entry measure
-///        from the grid's current coordinates (View (nodes, Dim) in ExecSpace's memory).
+///        from the grid's current coordinates (View (nodes, Dim) in ExecSpace's memory), and
+///        returns the extents of the piece centroids and half extents (what side B's bins are
+///        laid out from). One kernel over the entries, each computing its own pieces (they are
+///        contiguous) and then its measure from their areas in piece order: the same
+///        expressions and sums as a kernel per piece and one per entry, one launch fewer, and
+///        the extents reduced on the way instead of by a reduction of their own.
 template <int Dim, class ExecSpace, class CoordinateView>
-void update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
-                                    const CoordinateView& x) {
+ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
+                                                const CoordinateView& x) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   constexpr int nv = InterfaceSide<Dim, ExecSpace>::piece_vertices;
   const auto face_nodes = side.face_nodes;
@@ -125,70 +131,72 @@ void update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
   const auto area = side.piece_area;
   const auto centroid = side.piece_centroid;
   const auto half_extent = side.piece_half_extent;
-  Kokkos::parallel_for(
-      "chimera::interface_piece_geometry", Policy(0, side.piece_count),
-      KOKKOS_LAMBDA(const Index p) {
-        const Index f = piece_face(p);
-        const int k = piece_corner(p);
-        Point<Dim> v[nv];
-        if constexpr (Dim == 2) {
-          const Point<2> x0 = load_point<2>(x, face_nodes(f, 0));
-          const Point<2> x1 = load_point<2>(x, face_nodes(f, 1));
-          const Point<2> m = 0.5 * (x0 + x1);
-          v[0] = k == 0 ? x0 : m;
-          v[1] = k == 0 ? m : x1;
-          const Point<2> d = v[1] - v[0];
-          area_vector(p, 0) = d[1];
-          area_vector(p, 1) = -d[0];
-          area(p) = norm(d);
-        } else {
-          const int s = face_size(f);
-          Point<3> c = zero_point<3>();
-          for (int l = 0; l < s; ++l) {
-            c = c + load_point<3>(x, face_nodes(f, l));
-          }
-          c = (1.0 / s) * c;
-          const Point<3> xk = load_point<3>(x, face_nodes(f, k));
-          const Point<3> xn = load_point<3>(x, face_nodes(f, (k + 1) % s));
-          const Point<3> xp = load_point<3>(x, face_nodes(f, (k + s - 1) % s));
-          v[0] = xk;
-          v[1] = 0.5 * (xk + xn);
-          v[2] = c;
-          v[3] = 0.5 * (xp + xk);
-          // Area vector of a quadrilateral: half the cross product of its diagonals.
-          const Point<3> a = 0.5 * cross(v[2] - v[0], v[3] - v[1]);
-          for (int d = 0; d < 3; ++d) {
-            area_vector(p, d) = a[d];
-          }
-          area(p) = norm(a);
-        }
-        Point<Dim> c = zero_point<Dim>();
-        for (int l = 0; l < nv; ++l) {
-          c = c + v[l];
-        }
-        c = (1.0 / nv) * c;
-        for (int d = 0; d < Dim; ++d) {
-          double h = 0.0;
-          for (int l = 0; l < nv; ++l) {
-            polygon(p, l, d) = v[l][d];
-            const double e = compat::abs(v[l][d] - c[d]);
-            h = h > e ? h : e;
-          }
-          centroid(p, d) = c[d];
-          half_extent(p, d) = h;
-        }
-      });
   const auto offsets = side.entry_piece_offsets;
   const auto measure = side.entry_measure;
-  Kokkos::parallel_for(
-      "chimera::interface_entry_measure", Policy(0, side.entry_count),
-      KOKKOS_LAMBDA(const Index e) {
-        double l = 0.0;
+  ItemExtents<Dim> extents;
+  Kokkos::parallel_reduce(
+      "chimera::interface_side_geometry", Policy(0, side.entry_count),
+      KOKKOS_LAMBDA(const Index e, ItemExtents<Dim>& bounds) {
+        double length = 0.0;
         for (Index p = offsets(e); p < offsets(e + 1); ++p) {
-          l += area(p);
+          const Index f = piece_face(p);
+          const int k = piece_corner(p);
+          Point<Dim> v[nv];
+          double piece_area = 0.0;
+          if constexpr (Dim == 2) {
+            const Point<2> x0 = load_point<2>(x, face_nodes(f, 0));
+            const Point<2> x1 = load_point<2>(x, face_nodes(f, 1));
+            const Point<2> m = 0.5 * (x0 + x1);
+            v[0] = k == 0 ? x0 : m;
+            v[1] = k == 0 ? m : x1;
+            const Point<2> d = v[1] - v[0];
+            area_vector(p, 0) = d[1];
+            area_vector(p, 1) = -d[0];
+            piece_area = norm(d);
+          } else {
+            const int s = face_size(f);
+            Point<3> c = zero_point<3>();
+            for (int l = 0; l < s; ++l) {
+              c = c + load_point<3>(x, face_nodes(f, l));
+            }
+            c = (1.0 / s) * c;
+            const Point<3> xk = load_point<3>(x, face_nodes(f, k));
+            const Point<3> xn = load_point<3>(x, face_nodes(f, (k + 1) % s));
+            const Point<3> xp = load_point<3>(x, face_nodes(f, (k + s - 1) % s));
+            v[0] = xk;
+            v[1] = 0.5 * (xk + xn);
+            v[2] = c;
+            v[3] = 0.5 * (xp + xk);
+            // Area vector of a quadrilateral: half the cross product of its diagonals.
+            const Point<3> a = 0.5 * cross(v[2] - v[0], v[3] - v[1]);
+            for (int d = 0; d < 3; ++d) {
+              area_vector(p, d) = a[d];
+            }
+            piece_area = norm(a);
+          }
+          area(p) = piece_area;
+          Point<Dim> c = zero_point<Dim>();
+          for (int l = 0; l < nv; ++l) {
+            c = c + v[l];
+          }
+          c = (1.0 / nv) * c;
+          for (int d = 0; d < Dim; ++d) {
+            double h = 0.0;
+            for (int l = 0; l < nv; ++l) {
+              polygon(p, l, d) = v[l][d];
+              const double dev = compat::abs(v[l][d] - c[d]);
+              h = h > dev ? h : dev;
+            }
+            centroid(p, d) = c[d];
+            half_extent(p, d) = h;
+            bounds.add(d, c[d], h);
+          }
+          length += piece_area;
         }
-        measure(e) = l;
-      });
+        measure(e) = length;
+      },
+      ItemExtentsReducer<Dim, Kokkos::HostSpace>(extents));
+  return extents;
 }
 
 }  // namespace redyn::chimera
