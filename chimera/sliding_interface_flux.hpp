@@ -53,22 +53,13 @@ void compute_sub_face_speeds(const CommonSurfaceInterface<Dim, ExecSpace>& c,
       });
 }
 
-/// \brief Adds the sub-face fluxes of the interface to the residuals of both grids:
-///        residual_a(i) += sum F_s, residual_b(j) -= sum F_s. `prim_a`, `prim_b`: primitive
-///        variables (rho, u.., p) per node, Views (nodes, Dim+2); `flux` a Riemann solver
-///        functor of kernels/riemann (RoeFlux, HllcFlux, AusmPlusUpFlux, ...); `face_speed` a
-///        View of sub-face normal speeds (compute_sub_face_speeds) or an empty View for a
-///        fixed surface. The overlap must be current.
-template <int Dim, class ExecSpace, class PrimitiveView, class ResidualView, class Flux,
-          class SpeedView>
-void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
-                                  const PrimitiveView& prim_a, const PrimitiveView& prim_b,
-                                  const Flux& flux, const kernels::IdealGas& gas,
-                                  const SpeedView& face_speed, const ResidualView& residual_a,
-                                  const ResidualView& residual_b) {
-  compat::ScopedRegion region("chimera::sliding_interface_fluxes");
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
-  constexpr int nvar = Dim + 2;
+namespace detail {
+/// F_s of every sub-face into c.sub_flux (see add_sliding_interface_fluxes).
+template <int Dim, class ExecSpace, class PrimitiveView, class Flux, class SpeedView>
+void compute_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
+                             const PrimitiveView& prim_a, const PrimitiveView& prim_b,
+                             const Flux& flux, const kernels::IdealGas& gas,
+                             const SpeedView& face_speed) {
   const auto a = c.side_a;
   const auto b = c.side_b;
   const auto o = c.overlap;
@@ -76,7 +67,8 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
   const bool moving = face_speed.extent(0) > 0;
   const kernels::IdealGas g = gas;
   Kokkos::parallel_for(
-      "chimera::sub_face_flux", Policy(0, o.sub_face_count), KOKKOS_LAMBDA(const Index s) {
+      "chimera::sub_face_flux", Kokkos::RangePolicy<ExecSpace>(0, o.sub_face_count),
+      KOKKOS_LAMBDA(const Index s) {
         const Index ni = a.entry_nodes(o.sub_entry_a(s));
         const Index nj = b.entry_nodes(o.sub_entry_b(s));
         kernels::Primitive<Dim> ql, qr;
@@ -97,31 +89,65 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
         }
         f(s, Dim + 1) = fs.E;
       });
+}
+
+/// Interface entry e (side A for e < na, else side-B entry e - na): its sub-face fluxes, summed
+/// over its list in order, added to (side A) or subtracted from (side B) its node's residual.
+template <int Dim, class Side, class Overlap, class FluxView, class ResidualView>
+KOKKOS_INLINE_FUNCTION void gather_entry_sub_face_fluxes(const Side& a, const Side& b,
+                                                         const Overlap& o, const FluxView& f,
+                                                         const Index na, const Index e,
+                                                         const ResidualView& residual_a,
+                                                         const ResidualView& residual_b) {
+  constexpr int nvar = Dim + 2;
+  double r[nvar] = {};
+  if (e < na) {
+    for (Index s = o.entry_offsets_a(e); s < o.entry_offsets_a(e + 1); ++s) {
+      for (int k = 0; k < nvar; ++k) {
+        r[k] += f(s, k);
+      }
+    }
+    for (int k = 0; k < nvar; ++k) {
+      residual_a(a.entry_nodes(e), k) += r[k];
+    }
+  } else {
+    const Index j = e - na;
+    for (Index t = o.entry_offsets_b(j); t < o.entry_offsets_b(j + 1); ++t) {
+      for (int k = 0; k < nvar; ++k) {
+        r[k] += f(o.by_b(t), k);
+      }
+    }
+    for (int k = 0; k < nvar; ++k) {
+      residual_b(b.entry_nodes(j), k) -= r[k];
+    }
+  }
+}
+}  // namespace detail
+
+/// \brief Adds the sub-face fluxes of the interface to the residuals of both grids:
+///        residual_a(i) += sum F_s, residual_b(j) -= sum F_s. `prim_a`, `prim_b`: primitive
+///        variables (rho, u.., p) per node, Views (nodes, Dim+2); `flux` a Riemann solver
+///        functor of kernels/riemann (RoeFlux, HllcFlux, AusmPlusUpFlux, ...); `face_speed` a
+///        View of sub-face normal speeds (compute_sub_face_speeds) or an empty View for a
+///        fixed surface. The overlap must be current.
+template <int Dim, class ExecSpace, class PrimitiveView, class ResidualView, class Flux,
+          class SpeedView>
+void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
+                                  const PrimitiveView& prim_a, const PrimitiveView& prim_b,
+                                  const Flux& flux, const kernels::IdealGas& gas,
+                                  const SpeedView& face_speed, const ResidualView& residual_a,
+                                  const ResidualView& residual_b) {
+  compat::ScopedRegion region("chimera::sliding_interface_fluxes");
+  detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
+  const auto a = c.side_a;
+  const auto b = c.side_b;
+  const auto o = c.overlap;
+  const auto f = c.sub_flux;
   const Index na = a.entry_count;
   Kokkos::parallel_for(
-      "chimera::sliding_interface_gather", Policy(0, na + b.entry_count),
+      "chimera::sliding_interface_gather", Kokkos::RangePolicy<ExecSpace>(0, na + b.entry_count),
       KOKKOS_LAMBDA(const Index e) {
-        double r[nvar] = {};
-        if (e < na) {
-          for (Index s = o.entry_offsets_a(e); s < o.entry_offsets_a(e + 1); ++s) {
-            for (int k = 0; k < nvar; ++k) {
-              r[k] += f(s, k);
-            }
-          }
-          for (int k = 0; k < nvar; ++k) {
-            residual_a(a.entry_nodes(e), k) += r[k];
-          }
-        } else {
-          const Index j = e - na;
-          for (Index t = o.entry_offsets_b(j); t < o.entry_offsets_b(j + 1); ++t) {
-            for (int k = 0; k < nvar; ++k) {
-              r[k] += f(o.by_b(t), k);
-            }
-          }
-          for (int k = 0; k < nvar; ++k) {
-            residual_b(b.entry_nodes(j), k) -= r[k];
-          }
-        }
+        detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
       });
 }
 
@@ -150,6 +176,100 @@ KOKKOS_INLINE_FUNCTION double piece_normal_speed(const Side& side, const Index p
     speed += side.piece_area_vector(p, k) * v[k];
   }
   return speed;
+}
+
+/// The closure flux of one interface entry (see add_interface_closure_fluxes): a functor, so
+/// that the closure kernel and the fused kernel of add_conservative_interface_fluxes() apply
+/// the same code.
+template <int Dim, class ExecSpace, class PrimitiveView, class SpeedView, class ResidualView>
+struct EntryClosureFlux {
+  static constexpr int nvar = Dim + 2;
+  InterfaceSide<Dim, ExecSpace> a, b;
+  InterfaceOverlap<Dim, ExecSpace> o;
+  PrimitiveView prim_a, prim_b;
+  SpeedView face_speed;
+  bool moving = false;
+  kernels::IdealGas g;
+  SideMotion ma, mb;
+  Index na = 0;
+  /// Each entry's closure flux (the coupled-state work arrays, unused by this coupling), for
+  /// the conservation defect.
+  Kokkos::View<double*[nvar], typename ExecSpace::memory_space> closure_a, closure_b;
+  ResidualView residual_a, residual_b;
+
+  EntryClosureFlux(const CommonSurfaceInterface<Dim, ExecSpace>& c, const PrimitiveView& qa,
+                   const PrimitiveView& qb, const kernels::IdealGas& gas, const SpeedView& speeds,
+                   const SideMotion& motion_a, const SideMotion& motion_b, const ResidualView& ra,
+                   const ResidualView& rb)
+      : a(c.side_a),
+        b(c.side_b),
+        o(c.overlap),
+        prim_a(qa),
+        prim_b(qb),
+        face_speed(speeds),
+        moving(speeds.extent(0) > 0),
+        g(gas),
+        ma(motion_a),
+        mb(motion_b),
+        na(c.side_a.entry_count),
+        closure_a(c.state_a),
+        closure_b(c.state_b),
+        residual_a(ra),
+        residual_b(rb) {}
+
+  /// Entry e: side A for e < na, else side-B entry e - na.
+  KOKKOS_INLINE_FUNCTION void operator()(const Index e) const {
+    const bool on_a = e < na;
+    const Index j = on_a ? e : e - na;
+    const auto& side = on_a ? a : b;
+    const SideMotion& sm = on_a ? ma : mb;
+    kernels::Vector<Dim> m;
+    for (int k = 0; k < Dim; ++k) m[k] = 0.0;
+    double w = 0.0;
+    for (Index p = side.entry_piece_offsets(j); p < side.entry_piece_offsets(j + 1); ++p) {
+      for (int k = 0; k < Dim; ++k) m[k] += side.piece_area_vector(p, k);
+      if (sm.moving) w += piece_normal_speed<Dim>(side, p, sm.motion);
+    }
+    // Sub-face area vectors point out of grid A: subtract them on side A, add on side B.
+    const double sign = on_a ? -1.0 : 1.0;
+    const Index begin = on_a ? o.entry_offsets_a(j) : o.entry_offsets_b(j);
+    const Index end = on_a ? o.entry_offsets_a(j + 1) : o.entry_offsets_b(j + 1);
+    for (Index t = begin; t < end; ++t) {
+      const Index s = on_a ? t : o.by_b(t);
+      for (int k = 0; k < Dim; ++k) m[k] += sign * o.sub_area_vector(s, k);
+      if (moving) w += sign * face_speed(s);
+    }
+    const Index node = on_a ? a.entry_nodes(j) : b.entry_nodes(j);
+    const kernels::Conservative<Dim> f =
+        kernels::euler_flux(kernels::load_primitive<Dim>(on_a ? prim_a : prim_b, node), m, g, w);
+    double flux[nvar];
+    flux[0] = f.rho;
+    for (int k = 0; k < Dim; ++k) flux[1 + k] = f.m[k];
+    flux[Dim + 1] = f.E;
+    for (int k = 0; k < nvar; ++k) {
+      if (on_a) {
+        closure_a(j, k) = flux[k];
+        residual_a(node, k) += flux[k];
+      } else {
+        closure_b(j, k) = flux[k];
+        residual_b(node, k) += flux[k];
+      }
+    }
+  }
+};
+
+/// The deterministic sum over both sides of the closure fluxes of the last closure kernel.
+template <int Dim, class ExecSpace>
+std::array<double, Dim + 2> closure_total(const CommonSurfaceInterface<Dim, ExecSpace>& c) {
+  constexpr int nvar = Dim + 2;
+  const auto closure_a = c.state_a;
+  const auto closure_b = c.state_b;
+  const Index na = c.side_a.entry_count;
+  return c.totals(
+      "chimera::interface_closure_total", 0, na + c.side_b.entry_count,
+      KOKKOS_LAMBDA(const Index e, double(&out)[nvar]) {
+        for (int k = 0; k < nvar; ++k) out[k] += e < na ? closure_a(e, k) : closure_b(e - na, k);
+      });
 }
 }  // namespace detail
 
@@ -181,65 +301,45 @@ std::array<double, Dim + 2> add_interface_closure_fluxes(
     const SideMotion& motion_a, const SideMotion& motion_b, const ResidualView& residual_a,
     const ResidualView& residual_b, bool measure = true) {
   compat::ScopedRegion region("chimera::interface_closure_fluxes");
-  constexpr int nvar = Dim + 2;
+  const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
+      c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
+  Kokkos::parallel_for(
+      "chimera::interface_closure",
+      Kokkos::RangePolicy<ExecSpace>(0, c.side_a.entry_count + c.side_b.entry_count), closure);
+  if (!measure) return {};
+  return detail::closure_total(c);
+}
+
+/// \brief The conservative coupling's whole residual contribution of a stage:
+///        add_sliding_interface_fluxes() followed by add_interface_closure_fluxes(), with the
+///        sub-face gather and the closure of each entry in one kernel (a launch fewer per
+///        stage). Every node gets the same two additions in the same order as from the two
+///        calls (an entry's node is on one side only), so the residuals are the same bits.
+///        Returns what add_interface_closure_fluxes() returns.
+template <int Dim, class ExecSpace, class PrimitiveView, class ResidualView, class Flux,
+          class SpeedView>
+std::array<double, Dim + 2> add_conservative_interface_fluxes(
+    const CommonSurfaceInterface<Dim, ExecSpace>& c, const PrimitiveView& prim_a,
+    const PrimitiveView& prim_b, const Flux& flux, const kernels::IdealGas& gas,
+    const SpeedView& face_speed, const SideMotion& motion_a, const SideMotion& motion_b,
+    const ResidualView& residual_a, const ResidualView& residual_b, bool measure = true) {
+  compat::ScopedRegion region("chimera::conservative_interface_fluxes");
+  detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
   const auto a = c.side_a;
   const auto b = c.side_b;
   const auto o = c.overlap;
-  const bool moving = face_speed.extent(0) > 0;
-  const kernels::IdealGas g = gas;
-  const SideMotion ma = motion_a;
-  const SideMotion mb = motion_b;
+  const auto f = c.sub_flux;
   const Index na = a.entry_count;
-  // Each entry's closure flux goes to the coupled-state work arrays (unused by this coupling),
-  // then to the residual; the conservation defect is their deterministic sum.
-  const auto closure_a = c.state_a;
-  const auto closure_b = c.state_b;
+  const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
+      c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
   Kokkos::parallel_for(
-      "chimera::interface_closure", Kokkos::RangePolicy<ExecSpace>(0, na + b.entry_count),
+      "chimera::interface_gather_closure", Kokkos::RangePolicy<ExecSpace>(0, na + b.entry_count),
       KOKKOS_LAMBDA(const Index e) {
-        const bool on_a = e < na;
-        const Index j = on_a ? e : e - na;
-        const auto& side = on_a ? a : b;
-        const SideMotion& sm = on_a ? ma : mb;
-        kernels::Vector<Dim> m;
-        for (int k = 0; k < Dim; ++k) m[k] = 0.0;
-        double w = 0.0;
-        for (Index p = side.entry_piece_offsets(j); p < side.entry_piece_offsets(j + 1); ++p) {
-          for (int k = 0; k < Dim; ++k) m[k] += side.piece_area_vector(p, k);
-          if (sm.moving) w += detail::piece_normal_speed<Dim>(side, p, sm.motion);
-        }
-        // Sub-face area vectors point out of grid A: subtract them on side A, add on side B.
-        const double sign = on_a ? -1.0 : 1.0;
-        const Index begin = on_a ? o.entry_offsets_a(j) : o.entry_offsets_b(j);
-        const Index end = on_a ? o.entry_offsets_a(j + 1) : o.entry_offsets_b(j + 1);
-        for (Index t = begin; t < end; ++t) {
-          const Index s = on_a ? t : o.by_b(t);
-          for (int k = 0; k < Dim; ++k) m[k] += sign * o.sub_area_vector(s, k);
-          if (moving) w += sign * face_speed(s);
-        }
-        const Index node = on_a ? a.entry_nodes(j) : b.entry_nodes(j);
-        const kernels::Conservative<Dim> f = kernels::euler_flux(
-            kernels::load_primitive<Dim>(on_a ? prim_a : prim_b, node), m, g, w);
-        double flux[nvar];
-        flux[0] = f.rho;
-        for (int k = 0; k < Dim; ++k) flux[1 + k] = f.m[k];
-        flux[Dim + 1] = f.E;
-        for (int k = 0; k < nvar; ++k) {
-          if (on_a) {
-            closure_a(j, k) = flux[k];
-            residual_a(node, k) += flux[k];
-          } else {
-            closure_b(j, k) = flux[k];
-            residual_b(node, k) += flux[k];
-          }
-        }
+        detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
+        closure(e);
       });
   if (!measure) return {};
-  return c.totals(
-      "chimera::interface_closure_total", 0, na + b.entry_count,
-      KOKKOS_LAMBDA(const Index e, double(&out)[nvar]) {
-        for (int k = 0; k < nvar; ++k) out[k] += e < na ? closure_a(e, k) : closure_b(e - na, k);
-      });
+  return detail::closure_total(c);
 }
 
 }  // namespace redyn::chimera

@@ -208,14 +208,12 @@ class ChimeraFlow {
           m_face_speeds[i],
           std::make_pair(Index(0), std::min<Index>(m_face_speeds[i].extent(0),
                                                    m_interfaces[i].overlap.sub_face_count)));
-      chimera::add_sliding_interface_fluxes(m_interfaces[i], a.workspace().primitive,
-                                            b.workspace().primitive, m_flux, a.gas(), speeds,
-                                            a.workspace().residual, b.workspace().residual);
-      // Free-stream preservation where the sub-faces do not close a node's control volume
-      // (curved non-matching or partly covered interfaces); its net flux is the defect.
-      const auto closure = chimera::add_interface_closure_fluxes(
-          m_interfaces[i], a.workspace().primitive, b.workspace().primitive, a.gas(), speeds,
-          m_side_motions[i][0], m_side_motions[i][1], a.workspace().residual,
+      // The sub-face fluxes, and the closure for free-stream preservation where the sub-faces
+      // do not close a node's control volume (curved non-matching or partly covered
+      // interfaces); the closure's net flux is the defect.
+      const auto closure = chimera::add_conservative_interface_fluxes(
+          m_interfaces[i], a.workspace().primitive, b.workspace().primitive, m_flux, a.gas(),
+          speeds, m_side_motions[i][0], m_side_motions[i][1], a.workspace().residual,
           b.workspace().residual, m_measure);
       for (int k = 0; k < nvar; ++k) {
         m_interface_reports[i].defect[k] = closure[k];

@@ -569,6 +569,53 @@ TEST_CASE("closure fluxes make the conservative interface free-stream preserving
   CHECK(c_net <= 1e-14);
 }
 
+TEST_CASE("the fused conservative interface fluxes are the sliding and closure fluxes bit for bit",
+          "[unit]") {
+  const double pi = std::acos(-1.0);
+  const redyn::kernels::IdealGas gas;
+  const redyn::kernels::RoeFlux roe;
+  // Non-matching points on a circle, the inner annulus turned and rotating (side A moving).
+  Pair<2> p(redyn::mesh::prepare_zone(annulus(0.5, 1.0, 48, 4), "inner annulus"), "outer",
+            redyn::mesh::prepare_zone(annulus(1.0, 2.0, 40, 4), "outer annulus"), "inner");
+  move_device_coordinates(p.ma, rotate_z(0.37 * 2 * pi / 48));
+  p.update();
+  SideMotion rotating;
+  rotating.moving = true;
+  rotating.motion.omega[2] = 0.7;
+  using StateView = Kokkos::View<double* [4], Space::memory_space>;
+  // Varying states and a non-zero starting residual, so that every addition shows.
+  const auto fill = [](const StateView& v, double offset) {
+    auto h = Kokkos::create_mirror_view(v);
+    for (Index n = 0; n < static_cast<Index>(v.extent(0)); ++n) {
+      const double t = 0.37 * n + offset;
+      h(n, 0) = 1.0 + 0.1 * std::sin(t);
+      h(n, 1) = 0.5 + 0.2 * std::cos(1.3 * t);
+      h(n, 2) = -0.2 + 0.1 * std::sin(2.1 * t);
+      h(n, 3) = 0.8 + 0.05 * std::cos(0.7 * t);
+    }
+    Kokkos::deep_copy(v, h);
+  };
+  StateView qa("qa", p.ma.node_count), qb("qb", p.mb.node_count);
+  fill(qa, 0.0);
+  fill(qb, 1.0);
+  Kokkos::View<double*, Space::memory_space> speeds("speeds", p.iface.overlap.sub_face_count);
+  compute_sub_face_speeds(p.iface, rotating.motion, speeds);
+  StateView ra1("ra1", p.ma.node_count), rb1("rb1", p.mb.node_count);
+  StateView ra2("ra2", p.ma.node_count), rb2("rb2", p.mb.node_count);
+  for (const auto& r : {ra1, ra2}) fill(r, 2.0);
+  for (const auto& r : {rb1, rb2}) fill(r, 3.0);
+  add_sliding_interface_fluxes(p.iface, qa, qb, roe, gas, speeds, ra1, rb1);
+  const auto net1 =
+      add_interface_closure_fluxes(p.iface, qa, qb, gas, speeds, rotating, SideMotion{}, ra1, rb1);
+  const auto net2 = add_conservative_interface_fluxes(p.iface, qa, qb, roe, gas, speeds, rotating,
+                                                      SideMotion{}, ra2, rb2);
+  const auto a1 = host(ra1), a2 = host(ra2), b1 = host(rb1), b2 = host(rb2);
+  CHECK(std::memcmp(a1.data(), a2.data(), a1.span() * sizeof(double)) == 0);
+  CHECK(std::memcmp(b1.data(), b2.data(), b1.span() * sizeof(double)) == 0);
+  CHECK(std::memcmp(net1.data(), net2.data(), net1.size() * sizeof(double)) == 0);
+  CHECK(net1[0] != 0.0);
+}
+
 namespace {
 
 template <int Dim>
