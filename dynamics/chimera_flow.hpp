@@ -103,15 +103,18 @@ class ChimeraFlow {
   }
 
   /// \brief Sets the normal speeds of the conservative interfaces' sub-faces from the rigid
-  ///        motion of side A's grid (empty: side A is fixed). Call after update_geometry().
+  ///        motion of side A's grid (empty: side A is fixed; an extrapolating interface only
+  ///        records the motion). Call after update_geometry().
   void set_interface_motion(std::size_t interface, const chimera::RigidFaceMotion& motion) {
+    m_side_motions[interface][0] = {true, motion};
+    // Only the conservative fluxes use the speeds: an extrapolating interface skips the kernel.
+    if (!m_conservative[interface]) return;
     auto& speeds = m_face_speeds[interface];
     const Index n = m_interfaces[interface].overlap.sub_face_count;
     if (static_cast<Index>(speeds.extent(0)) < n) {
       speeds = Kokkos::View<double*, Memory>("chimera::face_speed", 2 * n);
     }
     chimera::compute_sub_face_speeds(m_interfaces[interface], motion, speeds);
-    m_side_motions[interface][0] = {true, motion};
   }
   /// \brief Rigid motion of side B's grid of a conservative interface (its swept boundary
   ///        faces enter the closure fluxes); not called: side B is fixed.
