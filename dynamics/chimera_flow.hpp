@@ -347,6 +347,10 @@ class ChimeraFlow {
     r.overset_grids = m_overset_reports;
     return r;
   }
+  /// \brief The overset grids' part of report() (no interface coverage measured).
+  const std::vector<chimera::OversetGridReport>& overset_reports() const {
+    return m_overset_reports;
+  }
   const std::array<double, 5>& defect_sum() const { return m_defect_sum; }
   void reset_defects() { m_defect_sum = {}; }
   /// \brief Whether the next couplings measure their conservation defects (two reductions and

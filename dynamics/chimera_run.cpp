@@ -387,12 +387,18 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         record_body_state(record, *body, time_now(), c.freestream.alpha_deg);
       }
       record.chimera = true;
-      const chimera::ChimeraStepReport chimera_report = flow.report();
-      for (const auto& i : chimera_report.interfaces) {
-        record.unpartnered += i.unpartnered_a + i.unpartnered_b;
-        record.coverage_min = std::min({record.coverage_min, i.coverage_a, i.coverage_b});
+      const bool recorded =
+          observer.on_step && (step % std::max(1, c.output.history_interval) == 0 || step == 1);
+      // The interfaces' coverage (a reduction and a host copy each) only for the steps whose
+      // record is passed on: nothing else reads it.
+      if (recorded) {
+        const chimera::ChimeraStepReport chimera_report = flow.report();
+        for (const auto& i : chimera_report.interfaces) {
+          record.unpartnered += i.unpartnered_a + i.unpartnered_b;
+          record.coverage_min = std::min({record.coverage_min, i.coverage_a, i.coverage_b});
+        }
       }
-      for (const auto& o : chimera_report.overset_grids) {
+      for (const auto& o : flow.overset_reports()) {
         record.hole_nodes += o.hole_nodes;
         record.receivers += o.receivers;
         record.orphans += o.orphans;
@@ -408,9 +414,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       result.iterations = step;
       result.time = time_now();
       result.residual_drop_orders = std::max(result.residual_drop_orders, drop);
-      if (observer.on_step && (step % std::max(1, c.output.history_interval) == 0 || step == 1)) {
-        observer.on_step(record);
-      }
+      if (recorded) observer.on_step(record);
       if (observer.on_grid_solutions && c.output.solution_interval > 0 &&
           step % c.output.solution_interval == 0) {
         std::vector<SolutionSnapshot> snapshots;
