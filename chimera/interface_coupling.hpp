@@ -34,6 +34,7 @@
 
 #include "chimera/common_surface_interface.hpp"
 #include "kernels/gas.hpp"
+#include "kernels/small_kernels.hpp"
 
 namespace redyn::chimera {
 
@@ -248,7 +249,6 @@ InterfaceReport couple_interface_states(
     const StateView& w_a, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b, const StateView& w_b,
     const PartnerGradients<Dim, ExecSpace>* gradients, bool measure) {
   compat::ScopedRegion region("chimera::couple_interface");
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   constexpr int nvar = Dim + 2;
   const auto a = c.side_a;
   const auto b = c.side_b;
@@ -264,8 +264,8 @@ InterfaceReport couple_interface_states(
     before = detail::interface_totals(c, "chimera::interface_totals_before", va, w_a, vb, w_b);
   }
   if (gradients == nullptr) {
-    Kokkos::parallel_for(
-        "chimera::interface_coupling", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
+    kernels::small_parallel_for<ExecSpace>(
+        "chimera::interface_coupling", n, KOKKOS_LAMBDA(const Index e) {
           double num[nvar];
           if (e < na) {
             const Index node = a.entry_nodes(e);
@@ -319,8 +319,8 @@ InterfaceReport couple_interface_states(
     const bool use_b = gb.extent(0) > 0 && pb.extent(0) > 0;
     const kernels::IdealGas gas = gradients->gas;
     const bool mean = gradients->mode == PartnerStates::MeanGradient;
-    Kokkos::parallel_for(
-        "chimera::interface_coupling_carried", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
+    kernels::small_parallel_for<ExecSpace>(
+        "chimera::interface_coupling_carried", n, KOKKOS_LAMBDA(const Index e) {
           double num[nvar], partner[nvar], xi[Dim], g_own[nvar][Dim], g_partner[nvar][Dim];
           if (e < na) {
             const Index node = a.entry_nodes(e);
@@ -389,8 +389,8 @@ InterfaceReport couple_interface_states(
           }
         });
   }
-  Kokkos::parallel_for(
-      "chimera::interface_coupling_store", Policy(0, n), KOKKOS_LAMBDA(const Index e) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::interface_coupling_store", n, KOKKOS_LAMBDA(const Index e) {
         if (e < na) {
           if (o.entry_offsets_a(e + 1) == o.entry_offsets_a(e)) {
             return;

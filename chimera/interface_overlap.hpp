@@ -33,6 +33,7 @@
 #include "chimera/interface_side.hpp"
 #include "chimera/item_bins.hpp"
 #include "chimera/polygon_clip.hpp"
+#include "kernels/small_kernels.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -369,7 +370,6 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
                                const InterfaceSide<Dim, ExecSpace>& b,
                                const ItemBins<Dim, ExecSpace>& bins_b,
                                const OverlapSettings& settings) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   const ItemBins<Dim, ExecSpace> bins = bins_b;
   const OverlapSettings s = settings;
   const Index np = a.piece_count;
@@ -387,8 +387,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     const auto stage_area = overlap.stage_area;
     const auto stage_centroid = overlap.stage_centroid;
     const Index slots = overlap.stage_capacity;
-    Kokkos::parallel_for(
-        "chimera::overlap_pieces", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
+    kernels::small_parallel_for<ExecSpace>(
+        "chimera::overlap_pieces", np, KOKKOS_LAMBDA(const Index p) {
           Point<Dim> lo, hi;
           detail::piece_query_box<Dim>(a, p, s, lo, hi);
           const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
@@ -421,8 +421,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     scan.np = np;
     scan.nb = nb;
     scan.slots = slots;
-    Kokkos::parallel_scan("chimera::overlap_offsets", Policy(0, np + 1 > nb ? np + 1 : nb), scan,
-                          totals);
+    kernels::small_parallel_scan<ExecSpace>("chimera::overlap_offsets", np + 1 > nb ? np + 1 : nb,
+                                            scan, totals);
   }
   const Index total = totals.a;
   const bool staged = totals.overflow == 0;
@@ -436,8 +436,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   if (!staged) {
     // Some piece had more overlaps than staging slots: fill in place, evaluating the
     // candidates again in the same order (rare: the staging then grows for the next update).
-    Kokkos::parallel_for(
-        "chimera::overlap_fill", Policy(0, np), KOKKOS_LAMBDA(const Index p) {
+    kernels::small_parallel_for<ExecSpace>(
+        "chimera::overlap_fill", np, KOKKOS_LAMBDA(const Index p) {
           Point<Dim> lo, hi;
           detail::piece_query_box<Dim>(a, p, s, lo, hi);
           const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
@@ -464,8 +464,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   // staged overlaps into place with their entries and area vectors, the covered measure, and
   // each sub-face into its side-B entry's list (atomic cursor; the lists are sorted below).
   const Index slots = o.stage_capacity;
-  Kokkos::parallel_for(
-      "chimera::overlap_entries_a", Policy(0, a.entry_count + 1), KOKKOS_LAMBDA(const Index i) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::overlap_entries_a", a.entry_count + 1, KOKKOS_LAMBDA(const Index i) {
         o.entry_offsets_a(i) = o.piece_offsets(a.entry_piece_offsets(i));
         if (i == a.entry_count) {
           return;
@@ -502,8 +502,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   if (!staged) {
     // Grow the staging to capacity_factor x the largest count of this update.
     Index largest = 0;
-    Kokkos::parallel_reduce(
-        "chimera::overlap_largest_count", Policy(0, np),
+    kernels::small_parallel_reduce<ExecSpace>(
+        "chimera::overlap_largest_count", np,
         KOKKOS_LAMBDA(const Index p, Index& m) {
           const Index n = o.piece_offsets(p + 1) - o.piece_offsets(p);
           m = m > n ? m : n;
@@ -516,8 +516,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   }
   // Side B: each entry's list sorted by sub-face index (the order does not depend on the
   // atomics above), its covered measure summed in that order.
-  Kokkos::parallel_for(
-      "chimera::overlap_sort_b", Policy(0, nb), KOKKOS_LAMBDA(const Index j) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::overlap_sort_b", nb, KOKKOS_LAMBDA(const Index j) {
         const Index first = o.entry_offsets_b(j), last = o.entry_offsets_b(j + 1);
         for (Index u = first + 1; u < last; ++u) {
           const Index v = o.by_b(u);

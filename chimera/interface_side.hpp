@@ -7,6 +7,7 @@
 #include "chimera/interface_topology.hpp"
 #include "chimera/item_extents.hpp"
 #include "chimera/small_vector.hpp"
+#include "kernels/small_kernels.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -120,7 +121,6 @@ InterfaceSide<Dim, ExecSpace> make_interface_side(const InterfaceTopology& t,
 template <int Dim, class ExecSpace, class CoordinateView>
 ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
                                                 const CoordinateView& x) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   constexpr int nv = InterfaceSide<Dim, ExecSpace>::piece_vertices;
   const auto face_nodes = side.face_nodes;
   const auto face_size = side.face_size;
@@ -134,8 +134,8 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
   const auto offsets = side.entry_piece_offsets;
   const auto measure = side.entry_measure;
   ItemExtents<Dim> extents;
-  Kokkos::parallel_reduce(
-      "chimera::interface_side_geometry", Policy(0, side.entry_count),
+  kernels::small_parallel_reduce<ExecSpace>(
+      "chimera::interface_side_geometry", side.entry_count,
       KOKKOS_LAMBDA(const Index e, ItemExtents<Dim>& bounds) {
         double length = 0.0;
         for (Index p = offsets(e); p < offsets(e + 1); ++p) {

@@ -14,6 +14,7 @@
 
 #include "chimera/item_extents.hpp"
 #include "chimera/small_vector.hpp"
+#include "kernels/small_kernels.hpp"
 #include "mesh/element_type.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -129,8 +130,8 @@ void choose_bin_dims(const double (&extent)[Dim], double size, long max_bins, in
 template <int Dim, class ExecSpace, class VectorView>
 ItemExtents<Dim> item_extents(Index n, const VectorView& centroid, const VectorView& half_extent) {
   ItemExtents<Dim> e;
-  Kokkos::parallel_reduce(
-      "chimera::bins_extents", Kokkos::RangePolicy<ExecSpace>(0, n),
+  kernels::small_parallel_reduce<ExecSpace>(
+      "chimera::bins_extents", n,
       KOKKOS_LAMBDA(const Index i, ItemExtents<Dim>& m) {
         for (int k = 0; k < Dim; ++k) {
           m.add(k, centroid(i, k), half_extent(i, k));
@@ -147,7 +148,6 @@ ItemExtents<Dim> item_extents(Index n, const VectorView& centroid, const VectorV
 template <int Dim, class ExecSpace, class VectorView>
 void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView& centroid,
                        const ItemExtents<Dim>& extents) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   bins.item_count = n;
   for (int k = 0; k < Dim; ++k) {
     const double lo = n == 0 ? 0.0 : extents.lower[k];
@@ -158,14 +158,14 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
     bins.reach[k] = n == 0 ? 0.0 : extents.reach[k];
   }
   const ItemBins<Dim, ExecSpace> b = bins;
-  Kokkos::parallel_for(
-      "chimera::bins_count", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_count", n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.bin_of(load_point<Dim>(centroid, i));
         b.item_bin(i) = bin;
         Kokkos::atomic_add(&b.cursor(bin), Index(1));
       });
-  Kokkos::parallel_scan(
-      "chimera::bins_offsets", Policy(0, b.bin_count),
+  kernels::small_parallel_scan<ExecSpace>(
+      "chimera::bins_offsets", b.bin_count,
       KOKKOS_LAMBDA(const Index bin, Index& sum, const bool final) {
         const Index count = b.cursor(bin);
         if (final) {
@@ -177,14 +177,14 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
           b.offsets(b.bin_count) = sum;
         }
       });
-  Kokkos::parallel_for(
-      "chimera::bins_fill", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_fill", n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.item_bin(i);
         const Index slot = Kokkos::atomic_fetch_add(&b.cursor(bin), Index(1));
         b.items(b.offsets(bin) + slot) = i;
       });
-  Kokkos::parallel_for(
-      "chimera::bins_sort", Policy(0, b.bin_count), KOKKOS_LAMBDA(const Index bin) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_sort", b.bin_count, KOKKOS_LAMBDA(const Index bin) {
         for (Index s = b.offsets(bin) + 1; s < b.offsets(bin + 1); ++s) {
           const Index v = b.items(s);
           Index t = s;

@@ -16,6 +16,7 @@
 #include "chimera/common_surface_interface.hpp"
 #include "kernels/flow_workspace.hpp"
 #include "kernels/gas.hpp"
+#include "kernels/small_kernels.hpp"
 
 #include <array>
 
@@ -35,9 +36,8 @@ void compute_sub_face_speeds(const CommonSurfaceInterface<Dim, ExecSpace>& c,
                              const RigidFaceMotion& motion, const SpeedView& face_speed) {
   const auto o = c.overlap;
   const RigidFaceMotion m = motion;
-  Kokkos::parallel_for(
-      "chimera::sub_face_speeds", Kokkos::RangePolicy<ExecSpace>(0, o.sub_face_count),
-      KOKKOS_LAMBDA(const Index s) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::sub_face_speeds", o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
         double r[3] = {0.0, 0.0, 0.0}, v[3];
         for (int k = 0; k < Dim; ++k) {
           r[k] = o.sub_centroid(s, k) - m.centre[k];
@@ -66,9 +66,8 @@ void compute_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
   const auto f = c.sub_flux;
   const bool moving = face_speed.extent(0) > 0;
   const kernels::IdealGas g = gas;
-  Kokkos::parallel_for(
-      "chimera::sub_face_flux", Kokkos::RangePolicy<ExecSpace>(0, o.sub_face_count),
-      KOKKOS_LAMBDA(const Index s) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::sub_face_flux", o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
         const Index ni = a.entry_nodes(o.sub_entry_a(s));
         const Index nj = b.entry_nodes(o.sub_entry_b(s));
         kernels::Primitive<Dim> ql, qr;
@@ -144,9 +143,8 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
   const auto o = c.overlap;
   const auto f = c.sub_flux;
   const Index na = a.entry_count;
-  Kokkos::parallel_for(
-      "chimera::sliding_interface_gather", Kokkos::RangePolicy<ExecSpace>(0, na + b.entry_count),
-      KOKKOS_LAMBDA(const Index e) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::sliding_interface_gather", na + b.entry_count, KOKKOS_LAMBDA(const Index e) {
         detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
       });
 }
@@ -303,9 +301,8 @@ std::array<double, Dim + 2> add_interface_closure_fluxes(
   compat::ScopedRegion region("chimera::interface_closure_fluxes");
   const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
       c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
-  Kokkos::parallel_for(
-      "chimera::interface_closure",
-      Kokkos::RangePolicy<ExecSpace>(0, c.side_a.entry_count + c.side_b.entry_count), closure);
+  kernels::small_parallel_for<ExecSpace>("chimera::interface_closure",
+                                         c.side_a.entry_count + c.side_b.entry_count, closure);
   if (!measure) return {};
   return detail::closure_total(c);
 }
@@ -332,9 +329,8 @@ std::array<double, Dim + 2> add_conservative_interface_fluxes(
   const Index na = a.entry_count;
   const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
       c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
-  Kokkos::parallel_for(
-      "chimera::interface_gather_closure", Kokkos::RangePolicy<ExecSpace>(0, na + b.entry_count),
-      KOKKOS_LAMBDA(const Index e) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::interface_gather_closure", na + b.entry_count, KOKKOS_LAMBDA(const Index e) {
         detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
         closure(e);
       });

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// \brief Launches for kernels over few items (interface entries, pieces and sub-faces, bins):
+///        on a host execution space they run as a plain loop on Kokkos::Serial when the space
+///        has one thread, or when the range is small, instead of opening an OpenMP parallel
+///        region. A region costs about 1.7 us on one thread (fork, join and a futex wake per
+///        launch; 0.15 us for the Serial loop, measured on the AMD EPYC KVM machine of
+///        perf/RESULTS.md) and 15-25 us on two threads of a loaded machine, while the ~10
+///        kernels of a Chimera overlap update each do a few microseconds of work. Every index
+///        runs the same code in index order, as on one OpenMP thread, so results are the same
+///        bits (the kernels that use them are written to be independent of the thread count:
+///        integer atomics whose results are sorted, exact min / max, scans). Device execution
+///        spaces (memory the host cannot reach) always launch on their own space.
+
+#include "kernels/kokkos_compat.hpp"
+#include "mesh/element_type.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <string>
+#include <type_traits>
+
+namespace redyn::kernels {
+
+using mesh::Index;
+
+/// Below this many items a kernel on a multi-threaded host space runs serially: at ~10-100 ns
+/// an item the work is then well under a parallel region's fork-join cost.
+inline constexpr Index small_kernel_items = 512;
+
+namespace detail {
+#if defined(KOKKOS_ENABLE_SERIAL)
+/// Whether ExecSpace's memory is the host's and ExecSpace is not Serial already.
+template <class ExecSpace>
+inline constexpr bool has_serial_alternative =
+    !std::is_same_v<ExecSpace, Kokkos::Serial> &&
+    Kokkos::SpaceAccessibility<Kokkos::Serial, typename ExecSpace::memory_space>::accessible;
+#else
+template <class ExecSpace>
+inline constexpr bool has_serial_alternative = false;
+#endif
+
+/// Runs `launch(policy)` with a Serial policy for small ranges (see the file comment), else
+/// with an ExecSpace policy over [0, n).
+template <class ExecSpace, class Launch>
+void launch_small(Index n, const Launch& launch) {
+#if defined(KOKKOS_ENABLE_SERIAL)
+  if constexpr (has_serial_alternative<ExecSpace>) {
+    if (n < small_kernel_items || compat::concurrency<ExecSpace>() == 1) {
+      launch(Kokkos::RangePolicy<Kokkos::Serial>(0, n));
+      return;
+    }
+  }
+#endif
+  launch(Kokkos::RangePolicy<ExecSpace>(0, n));
+}
+}  // namespace detail
+
+/// \brief Kokkos::parallel_for over [0, n) (see the file comment).
+template <class ExecSpace, class Functor>
+void small_parallel_for(const std::string& label, Index n, const Functor& functor) {
+  detail::launch_small<ExecSpace>(
+      n, [&](const auto& policy) { Kokkos::parallel_for(label, policy, functor); });
+}
+
+/// \brief Kokkos::parallel_reduce over [0, n) into `reducer` (a Kokkos reducer of a host
+///        value; see the file comment).
+template <class ExecSpace, class Functor, class Reducer>
+void small_parallel_reduce(const std::string& label, Index n, const Functor& functor,
+                           const Reducer& reducer) {
+  detail::launch_small<ExecSpace>(
+      n, [&](const auto& policy) { Kokkos::parallel_reduce(label, policy, functor, reducer); });
+}
+
+/// \brief Kokkos::parallel_scan over [0, n) (see the file comment). The functor must not rely
+///        on a pass with final == false: the serial scan makes only the final one.
+template <class ExecSpace, class Functor>
+void small_parallel_scan(const std::string& label, Index n, const Functor& functor) {
+  detail::launch_small<ExecSpace>(
+      n, [&](const auto& policy) { Kokkos::parallel_scan(label, policy, functor); });
+}
+
+/// \brief small_parallel_scan() that also returns the scan's total in `total`.
+template <class ExecSpace, class Functor, class Value>
+void small_parallel_scan(const std::string& label, Index n, const Functor& functor, Value& total) {
+  detail::launch_small<ExecSpace>(
+      n, [&](const auto& policy) { Kokkos::parallel_scan(label, policy, functor, total); });
+}
+
+}  // namespace redyn::kernels
