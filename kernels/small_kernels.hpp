@@ -25,7 +25,8 @@ namespace redyn::kernels {
 using mesh::Index;
 
 /// Below this many items a kernel on a multi-threaded host space runs serially: at ~10-100 ns
-/// an item the work is then well under a parallel region's fork-join cost.
+/// an item, what sharing the work among threads could save is then of the order of a parallel
+/// region's fork-join cost (a few us on an idle machine, 15-25 us on a loaded one).
 inline constexpr Index small_kernel_items = 512;
 
 namespace detail {
