@@ -7,11 +7,14 @@
 /// largest half extent of any item (`reach`), so every item whose bounding box meets the query
 /// box is visited, each once. The bin layout (counts per direction) is fixed when the bins are
 /// made; each rebuild takes the current bounding box of the centroids, so the bins stretch with
-/// a rotating grid and nothing is allocated per step. Rebuild: count per bin (atomic increments:
-/// the counts do not depend on the order), exclusive scan, fill (atomic cursor), then each bin's
-/// items are sorted by index, so the result is the same bits on every backend and thread count.
+/// a rotating grid and nothing is allocated per step. Rebuild: the extents (one reduction, or
+/// given by the kernel that computed the centroids), count per bin (atomic increments: the counts
+/// do not depend on the order), exclusive scan, fill (atomic cursor), then each bin's items are
+/// sorted by index, so the result is the same bits on every backend and thread count.
 
+#include "chimera/item_extents.hpp"
 #include "chimera/small_vector.hpp"
+#include "kernels/small_kernels.hpp"
 #include "mesh/element_type.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -122,66 +125,66 @@ void choose_bin_dims(const double (&extent)[Dim], double size, long max_bins, in
   }
 }
 
-/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` and half extents
-///        `half_extent(i, :)` (Views in ExecSpace's memory; n <= capacity).
+/// \brief Extents of items 0..n-1 with centroids `centroid(i, :)` and half extents
+///        `half_extent(i, :)`: one reduction for all 3 * Dim numbers.
+template <int Dim, class ExecSpace, class VectorView>
+ItemExtents<Dim> item_extents(Index n, const VectorView& centroid, const VectorView& half_extent) {
+  ItemExtents<Dim> e;
+  kernels::small_parallel_reduce<ExecSpace>(
+      "chimera::bins_extents", n,
+      KOKKOS_LAMBDA(const Index i, ItemExtents<Dim>& m) {
+        for (int k = 0; k < Dim; ++k) {
+          m.add(k, centroid(i, k), half_extent(i, k));
+        }
+      },
+      ItemExtentsReducer<Dim, Kokkos::HostSpace>(e));
+  return e;
+}
+
+/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` whose extents
+///        (item_extents() of these items) are `extents` (Views in ExecSpace's memory;
+///        n <= capacity). The per-bin cursor is zero between rebuilds: the offsets scan clears
+///        it after reading the counts and the sort after the fill, so no fill kernel runs.
 template <int Dim, class ExecSpace, class VectorView>
 void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView& centroid,
-                       const VectorView& half_extent) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
+                       const ItemExtents<Dim>& extents) {
   bins.item_count = n;
   for (int k = 0; k < Dim; ++k) {
-    double lo = 0.0, hi = 0.0, reach = 0.0;
-    Kokkos::parallel_reduce(
-        "chimera::bins_lower", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = m < centroid(i, k) ? m : centroid(i, k); },
-        Kokkos::Min<double>(lo));
-    Kokkos::parallel_reduce(
-        "chimera::bins_upper", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = m > centroid(i, k) ? m : centroid(i, k); },
-        Kokkos::Max<double>(hi));
-    Kokkos::parallel_reduce(
-        "chimera::bins_reach", Policy(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) {
-          m = m > half_extent(i, k) ? m : half_extent(i, k);
-        },
-        Kokkos::Max<double>(reach));
-    if (n == 0) {
-      lo = hi = reach = 0.0;
-    }
+    const double lo = n == 0 ? 0.0 : extents.lower[k];
+    const double hi = n == 0 ? 0.0 : extents.upper[k];
     const double width = hi - lo;
     bins.lower[k] = lo;
     bins.inverse_size[k] = width > 0.0 ? bins.dims[k] / width : 0.0;
-    bins.reach[k] = reach;
+    bins.reach[k] = n == 0 ? 0.0 : extents.reach[k];
   }
   const ItemBins<Dim, ExecSpace> b = bins;
-  Kokkos::deep_copy(b.cursor, 0);
-  Kokkos::parallel_for(
-      "chimera::bins_count", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_count", n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.bin_of(load_point<Dim>(centroid, i));
         b.item_bin(i) = bin;
         Kokkos::atomic_add(&b.cursor(bin), Index(1));
       });
-  Kokkos::parallel_scan(
-      "chimera::bins_offsets", Policy(0, b.bin_count),
+  kernels::small_parallel_scan<ExecSpace>(
+      "chimera::bins_offsets", b.bin_count,
       KOKKOS_LAMBDA(const Index bin, Index& sum, const bool final) {
         const Index count = b.cursor(bin);
         if (final) {
           b.offsets(bin) = sum;
+          b.cursor(bin) = 0;  // the fill's cursor (each pass reads only its own bin)
         }
         sum += count;
         if (final && bin + 1 == b.bin_count) {
           b.offsets(b.bin_count) = sum;
         }
       });
-  Kokkos::deep_copy(b.cursor, 0);
-  Kokkos::parallel_for(
-      "chimera::bins_fill", Policy(0, n), KOKKOS_LAMBDA(const Index i) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_fill", n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.item_bin(i);
         const Index slot = Kokkos::atomic_fetch_add(&b.cursor(bin), Index(1));
         b.items(b.offsets(bin) + slot) = i;
       });
-  Kokkos::parallel_for(
-      "chimera::bins_sort", Policy(0, b.bin_count), KOKKOS_LAMBDA(const Index bin) {
+  kernels::small_parallel_for<ExecSpace>(
+      "chimera::bins_sort", b.bin_count, KOKKOS_LAMBDA(const Index bin) {
         for (Index s = b.offsets(bin) + 1; s < b.offsets(bin + 1); ++s) {
           const Index v = b.items(s);
           Index t = s;
@@ -191,7 +194,16 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
           }
           b.items(t) = v;
         }
+        b.cursor(bin) = 0;  // zero for the next rebuild's count
       });
+}
+
+/// \brief Rebuilds `bins` for items 0..n-1 with centroids `centroid(i, :)` and half extents
+///        `half_extent(i, :)` (Views in ExecSpace's memory; n <= capacity).
+template <int Dim, class ExecSpace, class VectorView>
+void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView& centroid,
+                       const VectorView& half_extent) {
+  rebuild_item_bins(bins, n, centroid, item_extents<Dim, ExecSpace>(n, centroid, half_extent));
 }
 
 }  // namespace redyn::chimera

@@ -103,15 +103,18 @@ class ChimeraFlow {
   }
 
   /// \brief Sets the normal speeds of the conservative interfaces' sub-faces from the rigid
-  ///        motion of side A's grid (empty: side A is fixed). Call after update_geometry().
+  ///        motion of side A's grid (empty: side A is fixed; an extrapolating interface only
+  ///        records the motion). Call after update_geometry().
   void set_interface_motion(std::size_t interface, const chimera::RigidFaceMotion& motion) {
+    m_side_motions[interface][0] = {true, motion};
+    // Only the conservative fluxes use the speeds: an extrapolating interface skips the kernel.
+    if (!m_conservative[interface]) return;
     auto& speeds = m_face_speeds[interface];
     const Index n = m_interfaces[interface].overlap.sub_face_count;
     if (static_cast<Index>(speeds.extent(0)) < n) {
       speeds = Kokkos::View<double*, Memory>("chimera::face_speed", 2 * n);
     }
     chimera::compute_sub_face_speeds(m_interfaces[interface], motion, speeds);
-    m_side_motions[interface][0] = {true, motion};
   }
   /// \brief Rigid motion of side B's grid of a conservative interface (its swept boundary
   ///        faces enter the closure fluxes); not called: side B is fixed.
@@ -208,14 +211,12 @@ class ChimeraFlow {
           m_face_speeds[i],
           std::make_pair(Index(0), std::min<Index>(m_face_speeds[i].extent(0),
                                                    m_interfaces[i].overlap.sub_face_count)));
-      chimera::add_sliding_interface_fluxes(m_interfaces[i], a.workspace().primitive,
-                                            b.workspace().primitive, m_flux, a.gas(), speeds,
-                                            a.workspace().residual, b.workspace().residual);
-      // Free-stream preservation where the sub-faces do not close a node's control volume
-      // (curved non-matching or partly covered interfaces); its net flux is the defect.
-      const auto closure = chimera::add_interface_closure_fluxes(
-          m_interfaces[i], a.workspace().primitive, b.workspace().primitive, a.gas(), speeds,
-          m_side_motions[i][0], m_side_motions[i][1], a.workspace().residual,
+      // The sub-face fluxes, and the closure for free-stream preservation where the sub-faces
+      // do not close a node's control volume (curved non-matching or partly covered
+      // interfaces); the closure's net flux is the defect.
+      const auto closure = chimera::add_conservative_interface_fluxes(
+          m_interfaces[i], a.workspace().primitive, b.workspace().primitive, m_flux, a.gas(),
+          speeds, m_side_motions[i][0], m_side_motions[i][1], a.workspace().residual,
           b.workspace().residual, m_measure);
       for (int k = 0; k < nvar; ++k) {
         m_interface_reports[i].defect[k] = closure[k];
@@ -345,6 +346,10 @@ class ChimeraFlow {
     r.interfaces = m_interface_reports;
     r.overset_grids = m_overset_reports;
     return r;
+  }
+  /// \brief The overset grids' part of report() (no interface coverage measured).
+  const std::vector<chimera::OversetGridReport>& overset_reports() const {
+    return m_overset_reports;
   }
   const std::array<double, 5>& defect_sum() const { return m_defect_sum; }
   void reset_defects() { m_defect_sum = {}; }
