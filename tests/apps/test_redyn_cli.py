@@ -112,6 +112,15 @@ def check_bad_inputs(tmp):
                 fail(f"{args}: '{n}' not in {lines[0]!r}")
 
 
+def failing_run(case, out, threads):
+    """Runs `case` into `out`; it must exit 1 with one line on stderr, which is returned."""
+    r = run("run", case, "-o", out, threads=threads)
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    if r.returncode != 1 or len(lines) != 1:
+        fail(f"{os.path.basename(case)}: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+    return lines[0]
+
+
 def check_divergence(tmp):
     """Sod's shock tube at CFL 10 without a limiter blows up within a few explicit steps: the run
     must end with exit 1 and one error line naming the step, the node and its coordinates, with
@@ -133,14 +142,11 @@ time: {mode: unsteady, cfl: 10, end_time: 0.2, max_steps: 1000}
 output: {progress: never}
 """)
     out = os.path.join(tmp, "diverging")
-    r = run("run", case, "-o", out, threads=1)
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
-    if r.returncode != 1 or len(lines) != 1:
-        fail(f"diverging run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+    line = failing_run(case, out, threads=1)
     for needle in ("redyn: error:", "diverging.yaml: step ", "non-physical state", "at node ",
                    "(x = ", "last good solution is in"):
-        if needle not in lines[0]:
-            fail(f"'{needle}' not in {lines[0]!r}")
+        if needle not in line:
+            fail(f"'{needle}' not in {line!r}")
     with open(os.path.join(out, "summary.json")) as f:
         if json.load(f)["stop_reason"] != "diverged":
             fail("summary.json stop_reason is not 'diverged'")
@@ -179,22 +185,19 @@ output: {progress: never}
     messages = []
     for threads in (1, 2):
         out = os.path.join(tmp, f"growing{threads}")
-        r = run("run", case, "-o", out, threads=threads)
-        lines = [l for l in r.stderr.splitlines() if l.strip()]
-        if r.returncode != 1 or len(lines) != 1:
-            fail(f"growing run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+        line = failing_run(case, out, threads=threads)
         for needle in ("redyn: error:", "growing.yaml: step ", "density residual rose",
                        "time.divergence_orders 1", "the largest is at node ", "(x = ",
                        "last good solution is in"):
-            if needle not in lines[0]:
-                fail(f"'{needle}' not in {lines[0]!r}")
+            if needle not in line:
+                fail(f"'{needle}' not in {line!r}")
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
             fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
         if not os.path.exists(os.path.join(out, "solution.cgns")):
             fail("no last good solution.cgns")
-        messages.append(lines[0].replace(out, "OUT"))
+        messages.append(line.replace(out, "OUT"))
     if messages[0] != messages[1]:
         fail(f"1 and 2 threads stop differently: {messages}")
     # Chimera: the message names the grid. A Mach 20 ramp on two grids (eq. (1)) whose density
@@ -221,15 +224,11 @@ numerics: {flux: ausm+up, order: 1}
 time: {mode: steady, cfl: 0.8, max_steps: 30, divergence_orders: 0.000001}
 output: {progress: never}
 """)
-    out = os.path.join(tmp, "growing_chimera")
-    r = run("run", case, "-o", out, threads=1)
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
-    if r.returncode != 1 or len(lines) != 1:
-        fail(f"growing Chimera run: exit {r.returncode}, stderr {r.stderr!r} (exit 1, one line)")
+    line = failing_run(case, os.path.join(tmp, "growing_chimera"), threads=1)
     for needle in ("growing_chimera.yaml: step 2: ", "density residual rose",
                    "the largest is at grid downstream, node ", "(x = 1.000000"):
-        if needle not in lines[0]:
-            fail(f"'{needle}' not in {lines[0]!r}")
+        if needle not in line:
+            fail(f"'{needle}' not in {line!r}")
 
 
 with tempfile.TemporaryDirectory() as tmp:
