@@ -38,20 +38,12 @@ struct ItemExtentsReducer {
   KOKKOS_INLINE_FUNCTION explicit ItemExtentsReducer(value_type& value) : m_value(&value) {}
 
   KOKKOS_INLINE_FUNCTION void join(value_type& dest, const value_type& src) const {
-    for (int k = 0; k < Dim; ++k) {
-      dest.lower[k] = src.lower[k] < dest.lower[k] ? src.lower[k] : dest.lower[k];
-      dest.upper[k] = src.upper[k] > dest.upper[k] ? src.upper[k] : dest.upper[k];
-      dest.reach[k] = src.reach[k] > dest.reach[k] ? src.reach[k] : dest.reach[k];
-    }
+    widen(dest, src);
   }
   // Kokkos 3.4's backends join through volatile references as well.
   KOKKOS_INLINE_FUNCTION void join(volatile value_type& dest,
                                    const volatile value_type& src) const {
-    for (int k = 0; k < Dim; ++k) {
-      dest.lower[k] = src.lower[k] < dest.lower[k] ? src.lower[k] : dest.lower[k];
-      dest.upper[k] = src.upper[k] > dest.upper[k] ? src.upper[k] : dest.upper[k];
-      dest.reach[k] = src.reach[k] > dest.reach[k] ? src.reach[k] : dest.reach[k];
-    }
+    widen(dest, src);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type& v) const {
     for (int k = 0; k < Dim; ++k) {
@@ -65,6 +57,16 @@ struct ItemExtentsReducer {
   KOKKOS_INLINE_FUNCTION bool references_scalar() const { return true; }
 
  private:
+  /// dest = the extents of dest and src together (plain or volatile references).
+  template <class Dest, class Source>
+  KOKKOS_INLINE_FUNCTION static void widen(Dest& dest, const Source& src) {
+    for (int k = 0; k < Dim; ++k) {
+      dest.lower[k] = src.lower[k] < dest.lower[k] ? src.lower[k] : dest.lower[k];
+      dest.upper[k] = src.upper[k] > dest.upper[k] ? src.upper[k] : dest.upper[k];
+      dest.reach[k] = src.reach[k] > dest.reach[k] ? src.reach[k] : dest.reach[k];
+    }
+  }
+
   result_view_type m_value;
 };
 
