@@ -13,6 +13,9 @@ option(REDYN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(REDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(REDYN_BUILD_PERF "Build the benchmarks in perf/" ON)
 option(REDYN_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(REDYN_NATIVE_ARCH
+       "Compile ReDyn's code for the building machine's instruction set (-march=native: AVX2 for the vectorised edge and limiter loops); OFF for binaries that must run elsewhere"
+       ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ReDynDependencies)

@@ -3,6 +3,16 @@ add_library(redyn_compiler_options INTERFACE)
 target_compile_options(redyn_compiler_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>
   $<$<BOOL:${REDYN_WARNINGS_AS_ERRORS}>:-Werror>)
+# Code generation (docs/design.md, "Vectorised host loops"): the edge-flux and limiter loops are
+# written for the vectoriser (kernels/simd_blocks.hpp). -fopenmp-simd honours their
+# `omp simd` also without OpenMP; -fno-math-errno and -fno-trapping-math let sqrt and the
+# selects between quotients vectorise (ReDyn neither reads errno nor traps floating-point
+# exceptions); -ffp-contract=off keeps every product and sum separately rounded, so that the
+# results are the same bits with and without FMA instructions (-march=native) and in vector and
+# scalar code.
+target_compile_options(redyn_compiler_options INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd -fno-math-errno -fno-trapping-math -ffp-contract=off>
+  $<$<AND:$<BOOL:${REDYN_NATIVE_ARCH}>,$<CXX_COMPILER_ID:GNU,Clang>>:-march=native>)
 add_library(redyn::compiler_options ALIAS redyn_compiler_options)
 
 find_program(CLANG_TIDY_EXECUTABLE NAMES clang-tidy clang-tidy-14)

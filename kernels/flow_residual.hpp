@@ -9,6 +9,8 @@
 
 #include "kernels/boundary_flux.hpp"
 #include "kernels/flow_workspace.hpp"
+#include "kernels/reconstruction.hpp"
+#include "kernels/simd_blocks.hpp"
 
 #include <vector>
 
@@ -36,46 +38,77 @@ void compute_primitives(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count
       });
 }
 
-/// \brief Flux through every edge's dual face with the scheme `flux` and the edge states of
-///        `states` (kernels::MusclEdgeStates::reconstruct, first or second order) through the face
-///        moving with the mesh's edge_face_speeds (ALE), and (when `wave_speeds`) the edge's wave
-///        speed |u.n - x_t.n| + c|n| for the time step.
-template <int Dim, class ExecSpace, class Flux, class EdgeStates>
-void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
-                         const FlowWorkspace<Dim, ExecSpace>& w, const Flux& flux,
-                         const EdgeStates& states, const IdealGas& gas, bool wave_speeds = true) {
+namespace detail {
+/// compute_edge_fluxes() with the wave speeds (WaveSpeeds) and the edge-state form (Form, which
+/// must be states.form()) as template parameters: the kernel's loop then has no branch on the
+/// settings, which lets the host compiler vectorise it (kernels/simd_blocks.hpp).
+template <bool WaveSpeeds, EdgeStateForm Form, int Dim, class ExecSpace, class Flux,
+          class EdgeStates>
+void launch_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                        const FlowWorkspace<Dim, ExecSpace>& w, const Flux& flux,
+                        const EdgeStates& states, const IdealGas& gas) {
   const auto edge_nodes = mesh.edge_nodes;
   const auto normals = mesh.edge_normals;
   const auto prim = w.primitive;
   const auto edge_flux = w.edge_flux;
   const auto wave_speed = w.edge_wave_speed;
   const auto face_speeds = mesh.edge_face_speeds;
-  Kokkos::parallel_for(
-      "kernels::edge_fluxes", Kokkos::RangePolicy<ExecSpace>(0, mesh.edge_count),
-      KOKKOS_LAMBDA(const Index e) {
+  simd_parallel_for<ExecSpace>(
+      "kernels::edge_fluxes", mesh.edge_count, KOKKOS_LAMBDA(const Index e) {
         const Index i = edge_nodes(e, 0);
         const Index j = edge_nodes(e, 1);
         Vector<Dim> n;
-        double area2 = 0.0;
-        for (int k = 0; k < Dim; ++k) {
-          n[k] = normals(e, k);
-          area2 += n[k] * n[k];
-        }
+        for (int k = 0; k < Dim; ++k) n[k] = normals(e, k);
         // Node states loaded once, for the edge states and the wave speed.
         const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
         const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
         Primitive<Dim> left, right;
-        states.reconstruct(e, i, j, wi, wj, left, right);
+        states.template reconstruct_as<Form>(e, i, j, wi, wj, left, right);
         const double face_speed = face_speeds(e);
         store(edge_flux, e, flux(left, right, n, gas, face_speed));
         // Wave speed from the node states (not the reconstructed ones): the time step must not
         // depend on the limiter.
-        if (wave_speeds) {
+        if constexpr (WaveSpeeds) {
+          double area2 = 0.0;
+          for (int k = 0; k < Dim; ++k) area2 += n[k] * n[k];
           const double vn = 0.5 * (normal_velocity(wi, n) + normal_velocity(wj, n)) - face_speed;
           const double c = 0.5 * (gas.sound_speed(wi.rho, wi.p) + gas.sound_speed(wj.rho, wj.p));
           wave_speed(e) = compat::abs(vn) + c * compat::sqrt(area2);
         }
       });
+}
+
+template <EdgeStateForm Form, int Dim, class ExecSpace, class Flux, class EdgeStates>
+void launch_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                        const FlowWorkspace<Dim, ExecSpace>& w, const Flux& flux,
+                        const EdgeStates& states, const IdealGas& gas, bool wave_speeds) {
+  if (wave_speeds) {
+    launch_edge_fluxes<true, Form>(mesh, w, flux, states, gas);
+  } else {
+    launch_edge_fluxes<false, Form>(mesh, w, flux, states, gas);
+  }
+}
+}  // namespace detail
+
+/// \brief Flux through every edge's dual face with the scheme `flux` and the edge states of
+///        `states` (kernels::MusclEdgeStates::reconstruct_as, first or second order) through the
+///        face moving with the mesh's edge_face_speeds (ALE), and (when `wave_speeds`) the
+///        edge's wave speed |u.n - x_t.n| + c|n| for the time step.
+template <int Dim, class ExecSpace, class Flux, class EdgeStates>
+void compute_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                         const FlowWorkspace<Dim, ExecSpace>& w, const Flux& flux,
+                         const EdgeStates& states, const IdealGas& gas, bool wave_speeds = true) {
+  switch (states.form()) {
+    case EdgeStateForm::First:
+      detail::launch_edge_fluxes<EdgeStateForm::First>(mesh, w, flux, states, gas, wave_speeds);
+      return;
+    case EdgeStateForm::Muscl:
+      detail::launch_edge_fluxes<EdgeStateForm::Muscl>(mesh, w, flux, states, gas, wave_speeds);
+      return;
+    case EdgeStateForm::VanAlbada:
+      detail::launch_edge_fluxes<EdgeStateForm::VanAlbada>(mesh, w, flux, states, gas, wave_speeds);
+      return;
+  }
 }
 
 /// \brief Outward flux through every boundary entry of each patch, by its condition, and (when

@@ -120,17 +120,25 @@ KOKKOS_FORCEINLINE_FUNCTION MusclStates<Dim> van_albada_states(
 }
 
 /// \brief Positivity fallback: if the density or pressure of either reconstructed state is not
-///        positive (or is NaN), both states become the first-order ones W_i, W_j. Returns true
-///        when it did so, for the solver's count of first-order edges.
+///        positive (or is NaN), both states become the first-order ones W_i, W_j, unless the
+///        fallback is not `enabled`. Returns true when it did so, for the solver's count of
+///        first-order edges. Written as selects, not branches, so that the edge-flux loop stays
+///        vectorisable (kernels/simd_blocks.hpp).
 template <int Dim>
 KOKKOS_INLINE_FUNCTION bool apply_positivity_fallback(MusclStates<Dim>& s,
                                                       const Primitive<Dim>& w_i,
-                                                      const Primitive<Dim>& w_j) {
-  const bool positive = s.left.rho > 0.0 && s.left.p > 0.0 && s.right.rho > 0.0 && s.right.p > 0.0;
-  if (positive) return false;
-  s.left = w_i;
-  s.right = w_j;
-  return true;
+                                                      const Primitive<Dim>& w_j,
+                                                      bool enabled = true) {
+  const bool positive =
+      (s.left.rho > 0.0) & (s.left.p > 0.0) & (s.right.rho > 0.0) & (s.right.p > 0.0);
+  const bool keep = positive || !enabled;
+  for (int v = 0; v < Dim + 2; ++v) {
+    primitive_component(s.left, v) =
+        keep ? primitive_component(s.left, v) : primitive_component(w_i, v);
+    primitive_component(s.right, v) =
+        keep ? primitive_component(s.right, v) : primitive_component(w_j, v);
+  }
+  return !keep;
 }
 
 /// \brief Node i's primitives from a View laid out (node, rho | u_1..u_Dim | p).
@@ -174,6 +182,10 @@ KOKKOS_INLINE_FUNCTION MusclStates<Dim> muscl_edge_states(
                       node_limiter<Dim>(phi, i), node_limiter<Dim>(phi, j));
 }
 
+/// \brief The edge states a MusclEdgeStates forms: first order, MUSCL with node limiter values,
+///        or the van Albada edge limiter.
+enum class EdgeStateForm : int { First, Muscl, VanAlbada };
+
 /// \brief Edge-state functor for the edge-flux kernel: MUSCL states with the positivity
 ///        fallback, recording 1 in `first_order_edges(e)` for an edge returned to first order
 ///        and 0 otherwise. Holds Views only (copied into device lambdas by value).
@@ -200,28 +212,54 @@ struct MusclEdgeStates {
     reconstruct(e, i, j, node_primitive<Dim>(w, i), node_primitive<Dim>(w, j), left, right);
   }
 
+  /// \brief The form of this functor's edge states (order and limiter kind).
+  KOKKOS_INLINE_FUNCTION EdgeStateForm form() const {
+    if (order == ReconstructionOrder::First) return EdgeStateForm::First;
+    return van_albada_epsilon2.extent(0) > 0 ? EdgeStateForm::VanAlbada : EdgeStateForm::Muscl;
+  }
+
   /// \brief The same from the node states w_i, w_j already in registers (the edge-flux kernel
-  ///        loads them once for the states and the wave speed). Forced inline: as a call, the
-  ///        states went through memory and cost more than the reconstruction itself.
+  ///        loads them once for the states and the wave speed), for this functor's form().
   KOKKOS_FORCEINLINE_FUNCTION void reconstruct(Index e, Index i, Index j, const Primitive<Dim>& w_i,
                                                const Primitive<Dim>& w_j, Primitive<Dim>& left,
                                                Primitive<Dim>& right) const {
+    switch (form()) {
+      case EdgeStateForm::First:
+        reconstruct_as<EdgeStateForm::First>(e, i, j, w_i, w_j, left, right);
+        return;
+      case EdgeStateForm::VanAlbada:
+        reconstruct_as<EdgeStateForm::VanAlbada>(e, i, j, w_i, w_j, left, right);
+        return;
+      case EdgeStateForm::Muscl:
+        reconstruct_as<EdgeStateForm::Muscl>(e, i, j, w_i, w_j, left, right);
+        return;
+    }
+  }
+
+  /// \brief reconstruct() for the form Form, which must be form(): no branch on the settings,
+  ///        so that the edge-flux loop vectorises (kernels/simd_blocks.hpp). Forced inline: as a
+  ///        call, the states went through memory and cost more than the reconstruction itself.
+  template <EdgeStateForm Form>
+  KOKKOS_FORCEINLINE_FUNCTION void reconstruct_as(Index e, Index i, Index j,
+                                                  const Primitive<Dim>& w_i,
+                                                  const Primitive<Dim>& w_j, Primitive<Dim>& left,
+                                                  Primitive<Dim>& right) const {
     MusclStates<Dim> s{w_i, w_j};
-    if (order != ReconstructionOrder::First) {
+    bool fallback = false;
+    if constexpr (Form != EdgeStateForm::First) {
       Vector<Dim> dx;
       for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - coordinates(i, k);
-      if (van_albada_epsilon2.extent(0) > 0) {
+      if constexpr (Form == EdgeStateForm::VanAlbada) {
         s = van_albada_states(dx, w_i, w_j, node_gradient<Dim>(gradients, i),
                               node_gradient<Dim>(gradients, j), van_albada_epsilon2(i),
                               van_albada_epsilon2(j));
       } else {
-        s = muscl_states(order, dx, w_i, w_j, node_gradient<Dim>(gradients, i),
-                         node_gradient<Dim>(gradients, j), node_limiter<Dim>(limiter, i),
-                         node_limiter<Dim>(limiter, j));
+        s = muscl_states(ReconstructionOrder::Second, dx, w_i, w_j,
+                         node_gradient<Dim>(gradients, i), node_gradient<Dim>(gradients, j),
+                         node_limiter<Dim>(limiter, i), node_limiter<Dim>(limiter, j));
       }
+      fallback = apply_positivity_fallback(s, w_i, w_j, positivity_safeguard);
     }
-    const bool fallback = positivity_safeguard && order != ReconstructionOrder::First &&
-                          apply_positivity_fallback(s, w_i, w_j);
     first_order_edges(e) = fallback ? 1 : 0;
     left = s.left;
     right = s.right;

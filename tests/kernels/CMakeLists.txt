@@ -7,3 +7,5 @@ redyn_add_test(NAME test_limiters SOURCES test_limiters.cpp LABELS unit
   LINK redyn::mesh redyn::kernels)
 redyn_add_test(NAME test_boundary_flux SOURCES test_boundary_flux.cpp LABELS unit
   LINK redyn::kernels)
+redyn_add_test(NAME test_edge_fluxes SOURCES test_edge_fluxes.cpp LABELS unit
+  LINK redyn::mesh redyn::kernels)

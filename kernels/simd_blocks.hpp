@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// \brief Loops over many independent items (edges, nodes) in fixed blocks of consecutive
+///        indices whose inner loop the host compiler vectorises (OpenMP simd): the edge-flux
+///        arithmetic is a chain of dependent divisions and square roots per edge (Roe average,
+///        sound speed, entropy fix), so one edge at a time leaves the divider idle most of the
+///        time, while the lanes of a vector run several edges' chains side by side.
+///
+/// Every item is computed by the same expressions as before, lane by lane (IEEE arithmetic is
+/// exact per lane; the block size and the split of the blocks among threads do not change
+/// which items share a vector), so results do not depend on the thread count or the backend.
+/// Device spaces (memory the host cannot reach) run one item per thread as before.
+
+#include "kernels/kokkos_compat.hpp"
+#include "mesh/element_type.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <string>
+
+/// \brief `#pragma omp simd` for the host compiler (GCC and Clang take it with -fopenmp or
+///        -fopenmp-simd; ReDyn's compile options add the latter), nothing in device code.
+#if defined(__GNUC__) && !defined(__CUDA_ARCH__)
+#define REDYN_PRAGMA_SIMD _Pragma("omp simd")
+#else
+#define REDYN_PRAGMA_SIMD
+#endif
+
+namespace redyn::kernels {
+
+using mesh::Index;
+
+/// Items per block: two AVX-512 or four AVX2 vectors of doubles, enough independent chains to
+/// fill the divider and few enough that a block's states stay in registers and L1.
+inline constexpr Index simd_block_items = 8;
+
+namespace detail {
+/// The block functor of simd_parallel_for() on a host space. Flattened (GCC, Clang), so that the
+/// body and everything it calls are inlined into the vectorised loop, which the vectoriser
+/// needs (a call in the loop stops it).
+template <class Body>
+struct SimdBlocks {
+  Body body;
+  Index n = 0;
+
+#if defined(__GNUC__)
+  [[gnu::flatten]]
+#endif
+  void operator()(const Index block) const {
+    const Index begin = block * simd_block_items;
+    if (begin + simd_block_items <= n) {
+    REDYN_PRAGMA_SIMD
+      for (Index l = 0; l < simd_block_items; ++l) {
+        body(begin + l);
+      }
+    } else {
+      for (Index i = begin; i < n; ++i) {
+        body(i);
+      }
+    }
+  }
+};
+}  // namespace detail
+
+/// \brief Kokkos::parallel_for of body(i) over [0, n): on a host space over blocks of
+///        simd_block_items consecutive indices with a vectorised inner loop, else one index
+///        per work item.
+template <class ExecSpace, class Body>
+void simd_parallel_for(const std::string& label, Index n, const Body& body) {
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
+                                           typename ExecSpace::memory_space>::accessible) {
+    const Index blocks = (n + simd_block_items - 1) / simd_block_items;
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, blocks),
+                         detail::SimdBlocks<Body>{body, n});
+  } else {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, n), body);
+  }
+}
+
+}  // namespace redyn::kernels
