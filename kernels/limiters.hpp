@@ -47,6 +47,7 @@
 #include "kernels/gas.hpp"
 #include "kernels/gradients.hpp"
 #include "kernels/kokkos_compat.hpp"
+#include "kernels/simd_blocks.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/device_mesh.hpp"
 
@@ -130,23 +131,24 @@ using LimiterField = Kokkos::View<double * [Dim + 2], typename ExecSpace::memory
 /// \brief Barth-Jespersen factor of one increment `delta` = Delta_ij against the node's
 ///        bounds `to_max` = W_max - W_i >= 0 and `to_min` = W_min - W_i <= 0; increments with
 ///        |delta| <= `roundoff` (tau times the range) are not limited.
+///        Selects, not branches (the same values), so that the loops over the primitives
+///        vectorise; the quotient of an unused branch is discarded.
 KOKKOS_INLINE_FUNCTION double barth_jespersen_factor(double delta, double to_max, double to_min,
                                                      double roundoff = 0.0) {
-  if (compat::abs(delta) <= roundoff) return 1.0;
-  if (delta > 0.0) return compat::fmin(1.0, to_max / delta);
-  if (delta < 0.0) return compat::fmin(1.0, to_min / delta);
-  return 1.0;
+  const double limited = compat::fmin(1.0, (delta > 0.0 ? to_max : to_min) / delta);
+  return (compat::abs(delta) <= roundoff) | (delta == 0.0) ? 1.0 : limited;
 }
 
 /// \brief Venkatakrishnan factor of one increment `delta` = D- (see the file comment), with
 ///        the numerator and denominator divided by D- so that nothing is divided by it.
+///        Selects, not branches (the same values), so that the loops over the primitives
+///        vectorise; the quotient for delta = 0 is discarded.
 KOKKOS_INLINE_FUNCTION double venkatakrishnan_factor(double delta, double to_max, double to_min,
                                                      double epsilon2) {
-  if (delta == 0.0) return 1.0;
   const double dp = delta > 0.0 ? to_max : to_min;
   const double numerator = dp * dp + epsilon2 + 2.0 * delta * dp;
   const double denominator = dp * dp + 2.0 * delta * delta + delta * dp + epsilon2;
-  return compat::fmin(1.0, numerator / denominator);
+  return delta == 0.0 ? 1.0 : compat::fmin(1.0, numerator / denominator);
 }
 
 /// \brief Builds the limiter of `type` on `mesh`: for Venkatakrishnan eps_i^2 = (K V_i^(1/Dim))^3,
@@ -271,6 +273,7 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
     double dx[Dim];
     for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - xi[k];
     if (s.venkatakrishnan) {
+      REDYN_PRAGMA_SIMD
       for (int v = 0; v < nvar; ++v) {
         double projection = 0.0;
         for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
@@ -279,6 +282,7 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
             compat::fmin(factor[v], venkatakrishnan_factor(delta, to_max[v], to_min[v], eps2[v]));
       }
     } else {
+      REDYN_PRAGMA_SIMD
       for (int v = 0; v < nvar; ++v) {
         double projection = 0.0;
         for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
