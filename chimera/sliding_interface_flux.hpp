@@ -54,19 +54,20 @@ void compute_sub_face_speeds(const CommonSurfaceInterface<Dim, ExecSpace>& c,
 }
 
 namespace detail {
-/// F_s of every sub-face into c.sub_flux (see add_sliding_interface_fluxes).
-template <int Dim, class ExecSpace, class PrimitiveView, class Flux, class SpeedView>
-void compute_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
-                             const PrimitiveView& prim_a, const PrimitiveView& prim_b,
-                             const Flux& flux, const kernels::IdealGas& gas,
-                             const SpeedView& face_speed) {
+/// F_s of every sub-face into c.sub_flux, for a moving (face speeds read) or fixed surface: a
+/// template parameter, so that the loop has no branch and vectorises on the host
+/// (kernels/simd_blocks.hpp).
+template <bool Moving, int Dim, class ExecSpace, class PrimitiveView, class Flux, class SpeedView>
+void launch_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
+                            const PrimitiveView& prim_a, const PrimitiveView& prim_b,
+                            const Flux& flux, const kernels::IdealGas& gas,
+                            const SpeedView& face_speed) {
   const auto a = c.side_a;
   const auto b = c.side_b;
   const auto o = c.overlap;
   const auto f = c.sub_flux;
-  const bool moving = face_speed.extent(0) > 0;
   const kernels::IdealGas g = gas;
-  kernels::small_parallel_for<ExecSpace>(
+  kernels::small_simd_parallel_for<ExecSpace>(
       "chimera::sub_face_flux", o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
         const Index ni = a.entry_nodes(o.sub_entry_a(s));
         const Index nj = b.entry_nodes(o.sub_entry_b(s));
@@ -81,13 +82,30 @@ void compute_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
         }
         ql.p = prim_a(ni, Dim + 1);
         qr.p = prim_b(nj, Dim + 1);
-        const kernels::Conservative<Dim> fs = flux(ql, qr, n, g, moving ? face_speed(s) : 0.0);
+        double speed = 0.0;
+        if constexpr (Moving) {
+          speed = face_speed(s);
+        }
+        const kernels::Conservative<Dim> fs = flux(ql, qr, n, g, speed);
         f(s, 0) = fs.rho;
         for (int k = 0; k < Dim; ++k) {
           f(s, 1 + k) = fs.m[k];
         }
         f(s, Dim + 1) = fs.E;
       });
+}
+
+/// F_s of every sub-face into c.sub_flux (see add_sliding_interface_fluxes).
+template <int Dim, class ExecSpace, class PrimitiveView, class Flux, class SpeedView>
+void compute_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
+                             const PrimitiveView& prim_a, const PrimitiveView& prim_b,
+                             const Flux& flux, const kernels::IdealGas& gas,
+                             const SpeedView& face_speed) {
+  if (face_speed.extent(0) > 0) {
+    launch_sub_face_fluxes<true>(c, prim_a, prim_b, flux, gas, face_speed);
+  } else {
+    launch_sub_face_fluxes<false>(c, prim_a, prim_b, flux, gas, face_speed);
+  }
 }
 
 /// Interface entry e (side A for e < na, else side-B entry e - na): its sub-face fluxes, summed

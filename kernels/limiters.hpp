@@ -264,6 +264,11 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
     roundoff[v] = s.tau * (to_max[v] - to_min[v]);
     eps2[v] = s.wang ? s.wang_eps2[v] : eps2_node;
   }
+  // The gradient with the primitives innermost, for contiguous lanes in the loops over them.
+  double gt[Dim][nvar];
+  for (int v = 0; v < nvar; ++v) {
+    for (int k = 0; k < Dim; ++k) gt[k][v] = g[v][k];
+  }
   double xi[Dim];
   for (int k = 0; k < Dim; ++k) xi[k] = coordinates(i, k);
   const Index begin = node_edge_offsets(i), end = node_edge_offsets(i + 1);
@@ -276,7 +281,7 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
       REDYN_PRAGMA_SIMD
       for (int v = 0; v < nvar; ++v) {
         double projection = 0.0;
-        for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
+        for (int k = 0; k < Dim; ++k) projection += gt[k][v] * dx[k];
         const double delta = 0.5 * projection;
         factor[v] =
             compat::fmin(factor[v], venkatakrishnan_factor(delta, to_max[v], to_min[v], eps2[v]));
@@ -285,7 +290,7 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
       REDYN_PRAGMA_SIMD
       for (int v = 0; v < nvar; ++v) {
         double projection = 0.0;
-        for (int k = 0; k < Dim; ++k) projection += g[v][k] * dx[k];
+        for (int k = 0; k < Dim; ++k) projection += gt[k][v] * dx[k];
         const double delta = 0.5 * projection;
         factor[v] = compat::fmin(factor[v],
                                  barth_jespersen_factor(delta, to_max[v], to_min[v], roundoff[v]));
@@ -389,7 +394,8 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
       : settings.venkatakrishnan ? "kernels::gradients_limiter_venkatakrishnan"
                                  : "kernels::gradients_limiter_barth_jespersen",
       Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
-        double wi[nvar], w_max[nvar], w_min[nvar], r[nvar][Dim] = {}, g[nvar][Dim], out[nvar];
+        // r[k][v]: the primitives innermost, so that the loops over them use contiguous lanes.
+        double wi[nvar], w_max[nvar], w_min[nvar], r[Dim][nvar] = {}, g[nvar][Dim], out[nvar];
         for (int v = 0; v < nvar; ++v) wi[v] = w_max[v] = w_min[v] = w(i, v);
         for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
           const Index e = node_edges(q);
@@ -398,10 +404,11 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
           const double sign = first ? 1.0 : -1.0;
           double ce[Dim];
           for (int k = 0; k < Dim; ++k) ce[k] = sign * c(e, k);
+          REDYN_PRAGMA_SIMD
           for (int v = 0; v < nvar; ++v) {
             const double wj = w(j, v);
             const double df = wj - wi[v];
-            for (int k = 0; k < Dim; ++k) r[v][k] += df * ce[k];
+            for (int k = 0; k < Dim; ++k) r[k][v] += df * ce[k];
             w_max[v] = compat::fmax(w_max[v], wj);
             w_min[v] = compat::fmin(w_min[v], wj);
           }
@@ -413,7 +420,7 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
         for (int v = 0; v < nvar; ++v) {
           for (int k = 0; k < Dim; ++k) {
             double sum = 0.0;
-            for (int l = 0; l < Dim; ++l) sum += b_inverse[k][l] * r[v][l];
+            for (int l = 0; l < Dim; ++l) sum += b_inverse[k][l] * r[l][v];
             g[v][k] = sum;
             grad(i, v, k) = sum;
           }

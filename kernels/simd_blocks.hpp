@@ -46,10 +46,11 @@ struct SimdBlocks {
 #if defined(__GNUC__)
   [[gnu::flatten]]
 #endif
-  void operator()(const Index block) const {
+  void
+  operator()(const Index block) const {
     const Index begin = block * simd_block_items;
     if (begin + simd_block_items <= n) {
-    REDYN_PRAGMA_SIMD
+      REDYN_PRAGMA_SIMD
       for (Index l = 0; l < simd_block_items; ++l) {
         body(begin + l);
       }

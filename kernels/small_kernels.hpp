@@ -13,6 +13,7 @@
 ///        spaces (memory the host cannot reach) always launch on their own space.
 
 #include "kernels/kokkos_compat.hpp"
+#include "kernels/simd_blocks.hpp"
 #include "mesh/element_type.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -41,19 +42,25 @@ template <class ExecSpace>
 inline constexpr bool has_serial_alternative = false;
 #endif
 
-/// Runs `launch(policy)` with a Serial policy for small ranges (see the file comment), else
-/// with an ExecSpace policy over [0, n).
+/// Runs `launch(policy)` over [0, range) with a Serial policy when the kernel's `items` are
+/// few (see the file comment), else with an ExecSpace policy.
 template <class ExecSpace, class Launch>
-void launch_small(Index n, const Launch& launch) {
+void launch_small(Index items, Index range, const Launch& launch) {
 #if defined(KOKKOS_ENABLE_SERIAL)
   if constexpr (has_serial_alternative<ExecSpace>) {
-    if (n < small_kernel_items || compat::concurrency<ExecSpace>() == 1) {
-      launch(Kokkos::RangePolicy<Kokkos::Serial>(0, n));
+    if (items < small_kernel_items || compat::concurrency<ExecSpace>() == 1) {
+      launch(Kokkos::RangePolicy<Kokkos::Serial>(0, range));
       return;
     }
   }
 #endif
-  launch(Kokkos::RangePolicy<ExecSpace>(0, n));
+  launch(Kokkos::RangePolicy<ExecSpace>(0, range));
+}
+
+/// launch_small() over [0, n) for n items.
+template <class ExecSpace, class Launch>
+void launch_small(Index n, const Launch& launch) {
+  launch_small<ExecSpace>(n, n, launch);
 }
 }  // namespace detail
 
@@ -62,6 +69,21 @@ template <class ExecSpace, class Functor>
 void small_parallel_for(const std::string& label, Index n, const Functor& functor) {
   detail::launch_small<ExecSpace>(
       n, [&](const auto& policy) { Kokkos::parallel_for(label, policy, functor); });
+}
+
+/// \brief simd_parallel_for() (kernels/simd_blocks.hpp: blocks of consecutive indices with a
+///        vectorised inner loop on host spaces) with the Serial launch of small ranges.
+template <class ExecSpace, class Body>
+void small_simd_parallel_for(const std::string& label, Index n, const Body& body) {
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
+                                           typename ExecSpace::memory_space>::accessible) {
+    const Index blocks = (n + simd_block_items - 1) / simd_block_items;
+    detail::launch_small<ExecSpace>(n, blocks, [&](const auto& policy) {
+      Kokkos::parallel_for(label, policy, detail::SimdBlocks<Body>{body, n});
+    });
+  } else {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, n), body);
+  }
 }
 
 /// \brief Kokkos::parallel_reduce over [0, n) into `reducer` (a Kokkos reducer of a host

@@ -96,14 +96,13 @@ void require_kernel_matches_edge_by_edge(const std::string& source, const Flux& 
     bool van_albada;
     bool safeguard;
   };
-  for (const Variant& variant : {Variant{"first order", ReconstructionOrder::First, false, true},
-                                 Variant{"MUSCL", ReconstructionOrder::Second, false, true},
-                                 Variant{"MUSCL, no safeguard", ReconstructionOrder::Second,
-                                         false, false},
-                                 Variant{"van Albada", ReconstructionOrder::Second, true, true}}) {
+  for (const Variant& variant :
+       {Variant{"first order", ReconstructionOrder::First, false, true},
+        Variant{"MUSCL", ReconstructionOrder::Second, false, true},
+        Variant{"MUSCL, no safeguard", ReconstructionOrder::Second, false, false},
+        Variant{"van Albada", ReconstructionOrder::Second, true, true}}) {
     INFO(name << ", " << variant.name << ", " << source);
-    Kokkos::View<int*, Space::memory_space> reference_flags("test::reference_flags",
-                                                            m.edge_count);
+    Kokkos::View<int*, Space::memory_space> reference_flags("test::reference_flags", m.edge_count);
     MusclEdgeStates<Dim, Space> states = make_muscl_edge_states(
         m, variant.order, f.grad, f.phi, work.first_order_edges,
         variant.van_albada ? Kokkos::View<const double*, Space::memory_space>(f.epsilon2)
@@ -113,8 +112,8 @@ void require_kernel_matches_edge_by_edge(const std::string& source, const Flux& 
 
     MusclEdgeStates<Dim, Space> reference_states = states;
     reference_states.first_order_edges = reference_flags;
-    Kokkos::View<double* [Dim + 2], Space::memory_space> reference_flux("test::reference_flux",
-                                                                        m.edge_count);
+    Kokkos::View<double * [Dim + 2], Space::memory_space> reference_flux("test::reference_flux",
+                                                                         m.edge_count);
     Kokkos::View<double*, Space::memory_space> reference_speed("test::reference_speed",
                                                                m.edge_count);
     const auto edge_nodes = m.edge_nodes;
