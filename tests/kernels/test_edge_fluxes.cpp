@@ -1,8 +1,9 @@
-// The vectorised host loops of kernels/simd_blocks.hpp: simd_parallel_for visits every index
-// once for any count, and the edge-flux kernel (blocks of edges in vector lanes, its settings as
-// template parameters) gives the same bits as the flux evaluated edge by edge with the run-time
-// edge-state dispatch, for every edge-state form, with the positivity fallback acting, for the
-// Roe (with and without the linear-wave fix), HLLC and AUSM+-up fluxes, in 2-D and 3-D.
+// The vectorised host loops of kernels/simd_blocks.hpp: simd_parallel_for and its small-range
+// form small_simd_parallel_for visit every index once for any count, and the edge-flux kernel
+// (blocks of edges in vector lanes, its settings as template parameters) gives the same bits as the
+// flux evaluated edge by edge with the run-time edge-state dispatch, for every edge-state form,
+// with the positivity fallback acting, for the Roe (with and without the linear-wave fix), HLLC and
+// AUSM+-up fluxes, in 2-D and 3-D.
 #include "kernels/execution_spaces.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/gradients.hpp"
@@ -12,6 +13,7 @@
 #include "kernels/riemann/hllc.hpp"
 #include "kernels/riemann/roe.hpp"
 #include "kernels/simd_blocks.hpp"
+#include "kernels/small_kernels.hpp"
 #include "test_gradients_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -167,16 +169,24 @@ void require_kernel_matches_edge_by_edge(const std::string& source, const Flux& 
 
 }  // namespace
 
-TEST_CASE("simd_parallel_for visits every index exactly once", "[unit]") {
-  for (const Index n : {Index(0), Index(1), simd_block_items - 1, simd_block_items,
-                        simd_block_items + 1, Index(5 * simd_block_items + 3), Index(1000)}) {
-    INFO("n = " << n);
-    Kokkos::View<int*, Space::memory_space> visits("test::visits", n + 1);
-    simd_parallel_for<Space>(
-        "test::simd_visits", n, KOKKOS_LAMBDA(const Index i) { visits(i) += 1; });
-    const auto h = to_host(visits);
-    for (Index i = 0; i < n; ++i) REQUIRE(h(i) == 1);
-    REQUIRE(h(n) == 0);
+TEST_CASE("simd_parallel_for and small_simd_parallel_for visit every index exactly once",
+          "[unit]") {
+  for (const bool small : {false, true}) {
+    for (const Index n :
+         {Index(0), Index(1), simd_block_items - 1, simd_block_items, simd_block_items + 1,
+          Index(5 * simd_block_items + 3), small_kernel_items + 5, Index(1000)}) {
+      INFO((small ? "small_simd_parallel_for" : "simd_parallel_for") << ", n = " << n);
+      Kokkos::View<int*, Space::memory_space> visits("test::visits", n + 1);
+      const auto visit = KOKKOS_LAMBDA(const Index i) { visits(i) += 1; };
+      if (small) {
+        small_simd_parallel_for<Space>("test::small_simd_visits", n, visit);
+      } else {
+        simd_parallel_for<Space>("test::simd_visits", n, visit);
+      }
+      const auto h = to_host(visits);
+      for (Index i = 0; i < n; ++i) REQUIRE(h(i) == 1);
+      REQUIRE(h(n) == 0);
+    }
   }
 }
 
