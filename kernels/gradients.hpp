@@ -44,6 +44,7 @@
 
 #include "kernels/gas.hpp"
 #include "kernels/kokkos_compat.hpp"
+#include "kernels/simd_blocks.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/device_mesh.hpp"
 
@@ -362,7 +363,9 @@ void compute_gradients(const GradientOperator<Dim, ExecSpace>& op,
       KOKKOS_LAMBDA(const Index i) {
         double wi[nvar];
         for (int v = 0; v < nvar; ++v) wi[v] = w(i, v);
-        double r[nvar][Dim] = {};
+        // r[k][v]: the primitives innermost, so that the loop over them uses contiguous lanes
+        // (kernels/simd_blocks.hpp); each sum is formed in the same order as before.
+        double r[Dim][nvar] = {};
         for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
           const Index e = node_edges(q);
           const bool first = edge_nodes(e, 0) == i;
@@ -370,15 +373,16 @@ void compute_gradients(const GradientOperator<Dim, ExecSpace>& op,
           const double sign = first ? 1.0 : -1.0;
           double ce[Dim];
           for (int k = 0; k < Dim; ++k) ce[k] = sign * c(e, k);
+          REDYN_PRAGMA_SIMD
           for (int v = 0; v < nvar; ++v) {
             const double df = w(j, v) - wi[v];
-            for (int k = 0; k < Dim; ++k) r[v][k] += df * ce[k];
+            for (int k = 0; k < Dim; ++k) r[k][v] += df * ce[k];
           }
         }
         for (int v = 0; v < nvar; ++v) {
           for (int k = 0; k < Dim; ++k) {
             double g = 0.0;
-            for (int l = 0; l < Dim; ++l) g += inverse_matrices(i, k, l) * r[v][l];
+            for (int l = 0; l < Dim; ++l) g += inverse_matrices(i, k, l) * r[l][v];
             grad(i, v, k) = g;
           }
         }
