@@ -30,11 +30,6 @@ using redyn::mesh::Index;
 
 namespace {
 
-template <class View>
-auto to_host(const View& v) {
-  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-}
-
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 /// A smooth positive state with random perturbations, random gradients (some steep enough to

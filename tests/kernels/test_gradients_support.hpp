@@ -123,6 +123,12 @@ auto host_gradients(const mesh::DeviceMesh<Dim, ExecSpace>& m, GradientMethod me
   return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grad);
 }
 
+/// \brief A host copy of a device View.
+template <class View>
+auto to_host(const View& v) {
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+}
+
 /// Runs `bits(space, prepared_zone, std::integral_constant<int, Dim>)` on Serial (the first
 /// enabled space) and on TestSpace, on a jittered 2-D and 3-D mixed mesh, and checks the two
 /// backends give the same bits.

@@ -48,11 +48,6 @@ LimiterField<Dim, ExecSpace> limiter_of(const DeviceMesh<Dim, ExecSpace>& m, Lim
   return phi;
 }
 
-template <class View>
-auto to_host(const View& v) {
-  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-}
-
 /// Min and max of W over node i and its edge neighbours (the limiter's bounds), on the host.
 template <int Dim, class HostMesh, class HostW>
 std::pair<double, double> bounds(const HostMesh& h, const HostW& w, Index i, int v) {
