@@ -63,19 +63,30 @@ struct SimdBlocks {
 };
 }  // namespace detail
 
+namespace detail {
+/// body(i) over [0, n): on a host space `launch_blocks(blocks, functor)` launches the block
+/// functor over [0, blocks); elsewhere one index per work item on ExecSpace.
+template <class ExecSpace, class Body, class LaunchBlocks>
+void launch_simd_blocks(const std::string& label, Index n, const Body& body,
+                        const LaunchBlocks& launch_blocks) {
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
+                                           typename ExecSpace::memory_space>::accessible) {
+    launch_blocks((n + simd_block_items - 1) / simd_block_items, SimdBlocks<Body>{body, n});
+  } else {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, n), body);
+  }
+}
+}  // namespace detail
+
 /// \brief Kokkos::parallel_for of body(i) over [0, n): on a host space over blocks of
 ///        simd_block_items consecutive indices with a vectorised inner loop, else one index
 ///        per work item.
 template <class ExecSpace, class Body>
 void simd_parallel_for(const std::string& label, Index n, const Body& body) {
-  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
-                                           typename ExecSpace::memory_space>::accessible) {
-    const Index blocks = (n + simd_block_items - 1) / simd_block_items;
-    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, blocks),
-                         detail::SimdBlocks<Body>{body, n});
-  } else {
-    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, n), body);
-  }
+  detail::launch_simd_blocks<ExecSpace>(
+      label, n, body, [&](const Index blocks, const auto& functor) {
+        Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, blocks), functor);
+      });
 }
 
 }  // namespace redyn::kernels

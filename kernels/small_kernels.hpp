@@ -75,15 +75,11 @@ void small_parallel_for(const std::string& label, Index n, const Functor& functo
 ///        vectorised inner loop on host spaces) with the Serial launch of small ranges.
 template <class ExecSpace, class Body>
 void small_simd_parallel_for(const std::string& label, Index n, const Body& body) {
-  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
-                                           typename ExecSpace::memory_space>::accessible) {
-    const Index blocks = (n + simd_block_items - 1) / simd_block_items;
-    detail::launch_small<ExecSpace>(n, blocks, [&](const auto& policy) {
-      Kokkos::parallel_for(label, policy, detail::SimdBlocks<Body>{body, n});
-    });
-  } else {
-    Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, n), body);
-  }
+  detail::launch_simd_blocks<ExecSpace>(
+      label, n, body, [&](const Index blocks, const auto& functor) {
+        detail::launch_small<ExecSpace>(
+            n, blocks, [&](const auto& policy) { Kokkos::parallel_for(label, policy, functor); });
+      });
 }
 
 /// \brief Kokkos::parallel_reduce over [0, n) into `reducer` (a Kokkos reducer of a host
