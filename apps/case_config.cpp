@@ -130,6 +130,8 @@ constexpr std::array kPartnerStates{
     Choice<dynamics::InterfaceSettings::PartnerStates>{
         "mean_gradient", dynamics::InterfaceSettings::PartnerStates::MeanGradient}};
 constexpr std::array kInnerJacobians{Choice<bool>{"frozen", false}, Choice<bool>{"updated", true}};
+constexpr std::array kImplicitJacobians{Choice<bool>{"matrix_free", false},
+                                        Choice<bool>{"stored", true}};
 constexpr std::array kProgress{
     Choice<OutputSettings::Progress>{"auto", OutputSettings::Progress::Auto},
     Choice<OutputSettings::Progress>{"always", OutputSettings::Progress::Always},
@@ -202,7 +204,7 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 24> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 25> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
@@ -215,6 +217,7 @@ constexpr std::array<std::string_view, 24> kTimeKeys{"mode",
                                                      "coefficient_window",
                                                      "scheme",
                                                      "implicit_sweeps",
+                                                     "implicit_jacobian",
                                                      "krylov_iterations",
                                                      "krylov_tolerance",
                                                      "max_relative_change",
@@ -948,6 +951,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "mode", time.mode, kTimeModes);
   read(s, "scheme", time.steady_scheme, kSteadySchemes);
   read(s, "implicit_sweeps", time.implicit_sweeps, IntRange{1, 100});
+  read(s, "implicit_jacobian", time.implicit_jacobian_stored, kImplicitJacobians);
   read(s, "krylov_iterations", time.krylov_iterations, IntRange{0, 200});
   read(s, "krylov_tolerance", time.krylov_tolerance, Range{0.0, true, 1.0, true});
   read(s, "max_relative_change", time.max_relative_change, Range{0.0, true, 1.0, false});
@@ -1567,6 +1571,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.line("mode", name_of(kTimeModes, c.time.mode));
   out.line("scheme", name_of(kSteadySchemes, c.time.steady_scheme));
   out.integer("implicit_sweeps", c.time.implicit_sweeps);
+  out.line("implicit_jacobian", name_of(kImplicitJacobians, c.time.implicit_jacobian_stored));
   out.integer("krylov_iterations", c.time.krylov_iterations);
   out.number("krylov_tolerance", c.time.krylov_tolerance);
   out.number("max_relative_change", c.time.max_relative_change);

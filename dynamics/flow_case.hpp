@@ -128,7 +128,11 @@ struct TimeSettings {
   enum class SteadyScheme { Multistage, Implicit };
   Mode mode = Mode::Steady;
   SteadyScheme steady_scheme = SteadyScheme::Multistage;
-  int implicit_sweeps = 2;           ///< symmetric Gauss-Seidel sweeps per implicit step
+  int implicit_sweeps = 2;  ///< symmetric Gauss-Seidel sweeps per implicit step
+  /// Implicit steps: the off-diagonal flux-Jacobian blocks kept from the assembly (true: one
+  /// nvar x nvar block per node-edge slot, the sweeps are block products) or applied by a
+  /// directional finite difference of the flux in every sweep (false: nothing stored).
+  bool implicit_jacobian_stored = true;
   double max_relative_change = 0.5;  ///< implicit step: |d rho|/rho, |d p|/p bound per node
   /// How an implicit correction that breaks max_relative_change is scaled: PerNode halves it
   /// at each such node only; Uniform scales the whole correction by the smallest of those

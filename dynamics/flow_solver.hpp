@@ -806,6 +806,8 @@ class FlowSolver {
   static kernels::ImplicitOptions implicit_options(const FlowCase& c) {
     kernels::ImplicitOptions o;
     o.sweeps = c.time.implicit_sweeps;
+    o.jacobian = c.time.implicit_jacobian_stored ? kernels::ImplicitJacobian::Stored
+                                                 : kernels::ImplicitJacobian::MatrixFree;
     o.max_relative_change = c.time.max_relative_change;
     o.uniform_relaxation = c.time.relaxation == TimeSettings::Relaxation::Uniform;
     // Extrapolating Chimera interfaces merge the interface nodes' blocks before inversion.

@@ -1,13 +1,18 @@
 #pragma once
 /// \file
-/// \brief Matrix-free implicit pseudo-time step: one backward-Euler linearisation per step,
+/// \brief Implicit pseudo-time step: one backward-Euler linearisation per step,
 ///          (V_i/dt_i + c V_i) dU_i + sum_j (dF_ij/dU_i dU_i + dF_ij/dU_j dU_j) = -R_i,
 ///        with F_ij = F(W_i, W_j, n_ij) the case's own first-order numerical flux, solved by
 ///        symmetric Gauss-Seidel sweeps over node colours (mesh/node_colouring.hpp).
-///        - Diagonal blocks dF_ij/dU_i (and the boundary fluxes' dF_b/dU_i) are formed by
-///          one-sided finite differences of the flux functions, once per step, and inverted.
-///        - Off-diagonal products dF_ij/dU_j dU_j are directional finite differences, never
-///          stored: the Jacobian is the first-order flux's exact one (Roe, HLLC or AUSM+-up
+///        - The slot blocks dF_ij/dU_i (and the boundary fluxes' dF_b/dU_i) are formed by
+///          one-sided finite differences of the flux functions, once per step; their sum is
+///          the diagonal block, inverted.
+///        - The off-diagonal products dF_ij/dU_j dU_j use the flux's antisymmetry,
+///          F(W_j, W_i, -n_ij) = -F(W_i, W_j, n_ij), so dF_ij/dU_j = -dF_ji/dU_j: the block of
+///          the same edge's slot at node j, kept from the assembly (ImplicitJacobian::Stored,
+///          no further flux evaluation in the sweeps), or a directional finite difference of the
+///          flux at every sweep, nothing stored (ImplicitJacobian::MatrixFree).
+///          Either way the Jacobian is the first-order flux's exact one (Roe, HLLC or AUSM+-up
 ///          alike), so entropy and vorticity waves are treated with their own speeds. A
 ///          spectral-radius (Rusanov) splitting, as in classical LU-SGS, treats every wave with
 ///          |u| + c and stalls near stagnation points and at low Mach numbers.
@@ -29,8 +34,15 @@
 
 namespace redyn::kernels {
 
+/// \brief How the sweeps apply the off-diagonal blocks dF_ij/dU_j (file comment).
+enum class ImplicitJacobian {
+  Stored,     ///< kept per node-edge slot at assembly: nvar^2 doubles per slot, block products
+  MatrixFree  ///< one flux evaluation per slot and sweep, nvar doubles per slot
+};
+
 /// \brief Parameters of the implicit step.
 struct ImplicitOptions {
+  ImplicitJacobian jacobian = ImplicitJacobian::Stored;
   int sweeps = 2;                    ///< symmetric (forward + backward) Gauss-Seidel sweeps
   double max_relative_change = 0.5;  ///< per node, |d rho| / rho and |d p| / p at most this
   /// false: each node's correction is scaled by its own factor; true: the whole correction by
@@ -54,8 +66,15 @@ struct ImplicitSmoother {
   /// The blocks before inversion (options.keep_blocks), filled when assemble_implicit_diagonal()
   /// is told not to invert (a driver changes some, then calls invert_implicit_diagonal()).
   Kokkos::View<double* [nvar][nvar], memory_space> diagonal;
-  Kokkos::View<double* [nvar], memory_space> slot_flux;  ///< F(W_i, W_j, n_ij) per node-edge slot
+  /// Matrix-free: F(W_i, W_j, n_ij) per node-edge slot (empty when stored).
+  Kokkos::View<double* [nvar], memory_space> slot_flux;
+  /// Stored: dF(W_i, W_j, n_ij)/dU_i per node-edge slot (empty when matrix-free).
+  Kokkos::View<double* [nvar][nvar], memory_space> slot_jacobian;
+  /// Stored: the slot of the same edge at the edge's other node.
+  Kokkos::View<Index*, memory_space> twin_slot;
   ImplicitOptions options;
+
+  bool stores_jacobian() const { return options.jacobian == ImplicitJacobian::Stored; }
 };
 
 template <int Dim, class ExecSpace>
@@ -82,7 +101,30 @@ ImplicitSmoother<Dim, ExecSpace> make_implicit_smoother(
   Kokkos::deep_copy(s.patch_parameters, parameters);
   s.correction = decltype(s.correction)("implicit::correction", mesh.node_count);
   s.diagonal_inverse = decltype(s.diagonal_inverse)("implicit::diagonal_inverse", mesh.node_count);
-  s.slot_flux = decltype(s.slot_flux)("implicit::slot_flux", mesh.node_edges.extent(0));
+  const auto slots = mesh.node_edges.extent(0);
+  if (s.stores_jacobian()) {
+    s.slot_jacobian = decltype(s.slot_jacobian)("implicit::slot_jacobian", slots);
+    s.twin_slot = decltype(s.twin_slot)("implicit::twin_slot", slots);
+    const auto edge_nodes = mesh.edge_nodes;
+    const auto node_edge_offsets = mesh.node_edge_offsets;
+    const auto node_edges = mesh.node_edges;
+    const auto twin_slot = s.twin_slot;
+    Kokkos::parallel_for(
+        "kernels::implicit_twin_slots", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
+            const Index e = node_edges(p);
+            const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+            Index twin = p;  // every edge is in both of its nodes' lists (mesh/device_mesh.hpp)
+            for (Index t = node_edge_offsets(j); t < node_edge_offsets(j + 1); ++t) {
+              if (node_edges(t) == e) twin = t;
+            }
+            twin_slot(p) = twin;
+          }
+        });
+  } else {
+    s.slot_flux = decltype(s.slot_flux)("implicit::slot_flux", slots);
+  }
   if (options.keep_blocks) {
     s.diagonal = decltype(s.diagonal)("implicit::diagonal", mesh.node_count);
   }
@@ -161,7 +203,8 @@ KOKKOS_INLINE_FUNCTION bool invert(double (&a)[N][N], double (&inv)[N][N]) {
 
 /// \brief Forms and inverts the diagonal blocks V_i (1/dt_i + c) I + sum_j dF_ij/dU_i +
 ///        sum_b dF_b/dU_i (finite differences with steps 1e-7 of each variable's scale), and
-///        stores the first-order slot fluxes F(W_i, W_j, n_ij) the sweeps difference against.
+///        stores the slot blocks dF_ij/dU_i (ImplicitJacobian::Stored) or the first-order slot
+///        fluxes F(W_i, W_j, n_ij) the matrix-free sweeps difference against.
 ///        Needs the primitives and local time steps of the current state.
 template <int Dim, class ExecSpace, class Flux>
 void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
@@ -190,6 +233,8 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto patch_parameters = s.patch_parameters;
   const auto diagonal_inverse = s.diagonal_inverse;
   const auto slot_flux = s.slot_flux;
+  const auto slot_jacobian = s.slot_jacobian;
+  const bool stored = s.stores_jacobian();
   const auto edge_speeds = mesh.edge_face_speeds;
   const auto boundary_speeds = mesh.boundary_face_speeds;
   const double c_t = time_derivative_coefficient;
@@ -214,7 +259,9 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           const double ws = (first ? 1.0 : -1.0) * edge_speeds(e);
           double base[nvar];
           detail::to_array(flux(wi, wj, n, gas, ws), base);
-          for (int v = 0; v < nvar; ++v) slot_flux(p, v) = base[v];
+          if (!stored) {
+            for (int v = 0; v < nvar; ++v) slot_flux(p, v) = base[v];
+          }
           for (int c = 0; c < nvar; ++c) {
             double unit[nvar] = {};
             const double h = relative_step * detail::variable_scale(wi, gas, c);
@@ -223,7 +270,11 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
             detail::to_array(
                 flux(to_primitive(detail::add_scaled(qi, h, unit), gas), wj, n, gas, ws),
                 perturbed);
-            for (int r = 0; r < nvar; ++r) d[r][c] += (perturbed[r] - base[r]) / h;
+            for (int r = 0; r < nvar; ++r) {
+              const double derivative = (perturbed[r] - base[r]) / h;
+              d[r][c] += derivative;
+              if (stored) slot_jacobian(p, r, c) = derivative;
+            }
           }
         }
         for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
@@ -293,12 +344,14 @@ void invert_implicit_diagonal(const ImplicitSmoother<Dim, ExecSpace>& s, Index n
 ///        node-edge slot) that the sweeps difference against, keeping the diagonal blocks of the
 ///        last assemble_implicit_diagonal(): a chord (frozen-Jacobian) iteration, as the inner
 ///        iterations of dual time stepping use after the first of each physical step. The
-///        converged state does not depend on the blocks.
+///        converged state does not depend on the blocks. Stored off-diagonal blocks are kept
+///        too (nothing to do).
 template <int Dim, class ExecSpace, class Flux>
 void update_implicit_slot_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                                  const FlowWorkspace<Dim, ExecSpace>& w,
                                  const ImplicitSmoother<Dim, ExecSpace>& s, const Flux& flux,
                                  const IdealGas& gas) {
+  if (s.stores_jacobian()) return;
   constexpr int nvar = variable_count<Dim>;
   const auto edge_nodes = mesh.edge_nodes;
   const auto normals = mesh.edge_normals;
@@ -346,12 +399,43 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto slot_flux = s.slot_flux;
   const auto edge_speeds = mesh.edge_face_speeds;
   constexpr double relative_step = 1e-7;
+  const auto slot_jacobian = s.slot_jacobian;
+  const auto twin_slot = s.twin_slot;
   Kokkos::deep_copy(du, 0.0);
   const int colours = static_cast<int>(s.colour_offsets.size()) - 1;
   for (int sweep = 0; sweep < 2 * s.options.sweeps; ++sweep) {
     const bool forward = sweep % 2 == 0;
     for (int k = 0; k < colours; ++k) {
       const int colour = forward ? k : colours - 1 - k;
+      if (s.stores_jacobian()) {
+        // -dF_ij/dU_j dU_j = +dF_ji/dU_j dU_j, the block of the edge's slot at node j.
+        Kokkos::parallel_for(
+            "kernels::implicit_stored_colour_sweep",
+            Kokkos::RangePolicy<ExecSpace>(s.colour_offsets[colour], s.colour_offsets[colour + 1]),
+            KOKKOS_LAMBDA(const Index q) {
+              const Index i = nodes(q);
+              double rhs[nvar];
+              for (int v = 0; v < nvar; ++v) rhs[v] = -residual(i, v);
+              for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
+                const Index e = node_edges(p);
+                const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+                const Index t = twin_slot(p);
+                double dj[nvar];
+                for (int v = 0; v < nvar; ++v) dj[v] = du(j, v);
+                for (int r = 0; r < nvar; ++r) {
+                  double product = 0.0;
+                  for (int c = 0; c < nvar; ++c) product += slot_jacobian(t, r, c) * dj[c];
+                  rhs[r] += product;
+                }
+              }
+              for (int r = 0; r < nvar; ++r) {
+                double x = 0.0;
+                for (int c = 0; c < nvar; ++c) x += diagonal_inverse(i, r, c) * rhs[c];
+                du(i, r) = x;
+              }
+            });
+        continue;
+      }
       Kokkos::parallel_for(
           "kernels::implicit_colour_sweep",
           Kokkos::RangePolicy<ExecSpace>(s.colour_offsets[colour], s.colour_offsets[colour + 1]),

@@ -167,8 +167,9 @@ output: {progress: never}
 def check_residual_growth(tmp):
     """A steady implicit iteration beyond the CFL its Jacobian bounds (coarse NACA 0012, M 0.5,
     second order, CFL 200 from the first step) blows up with every state physical: its density
-    residual rises from 112 to 7500 (1.83 orders) and stays there. Without the check it runs to
-    max_steps and exits 0; with time.divergence_orders 1 it must stop as diverged with exit 1,
+    residual rises from 112 to about 925 (0.92 orders; 7500 with `implicit_jacobian:
+    matrix_free`) and stays there. Without the check it runs to max_steps and exits 0; with
+    time.divergence_orders 0.5 it must stop as diverged with exit 1,
     one error line naming the rise and the node with the largest residual, on 1 and 2 threads
     alike, and leave a last good solution. On several grids the message names the grid."""
     case = os.path.join(tmp, "growing.yaml")
@@ -179,7 +180,7 @@ freestream: {mach: 0.5, alpha_deg: 1.25}
 boundaries: {wall: {type: slip_wall}, farfield: {type: farfield}}
 numerics: {flux: roe, order: 2, gradient: green_gauss, limiter: none}
 time: {mode: steady, scheme: implicit, implicit_sweeps: 4, cfl: 200, max_steps: 100,
-       residual_drop_orders: 12, divergence_orders: 1}
+       residual_drop_orders: 12, divergence_orders: 0.5}
 output: {progress: never}
 """)
     messages = []
@@ -187,7 +188,7 @@ output: {progress: never}
         out = os.path.join(tmp, f"growing{threads}")
         line = failing_run(case, out, threads=threads)
         for needle in ("redyn: error:", "growing.yaml: step ", "density residual rose",
-                       "time.divergence_orders 1", "the largest is at node ", "(x = ",
+                       "time.divergence_orders 0.5", "the largest is at node ", "(x = ",
                        "last good solution is in"):
             if needle not in line:
                 fail(f"'{needle}' not in {line!r}")

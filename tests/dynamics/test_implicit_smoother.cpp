@@ -5,10 +5,12 @@
 // supersonic-outflow boundaries (F_b = F(U_i).n_b). Then D_i = V_i/dt_i I + A(U_i, sum n) +
 // lambda sum|n_ij| I, where A(U, n) = dF.n/dU is the Euler flux Jacobian (Blazek 2015,
 // appendix A.9; doi:10.1016/C2013-0-19038-1). And the first-order implicit steady solver
-// converges 8 orders on a small subsonic case.
+// converges 8 orders on a small subsonic case. Stored off-diagonal blocks (the twin slot's
+// dF_ji/dU_j) and the matrix-free products give the same sweeps' correction.
 #include "dynamics/flow_run.hpp"
 #include "dynamics/flow_solver.hpp"
 #include "kernels/implicit_smoother.hpp"
+#include "kernels/riemann/flux_scheme.hpp"
 #include "mesh/generators/generator_spec.hpp"
 #include "mesh/node_colouring.hpp"
 
@@ -152,6 +154,103 @@ TEST_CASE("implicit diagonal block by finite differences matches the analytic Ja
   }
   // Forward differences with relative step 1e-7: about 1e-7 relative error per entry.
   CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("stored off-diagonal blocks and matrix-free products give one correction", "[unit]") {
+  // dF_ij/dU_j dU_j as -dF_ji/dU_j dU_j from the block of the edge's slot at node j, against
+  // the directional finite difference of F(W_i, W_j + eps dU_j, n_ij): both approximate the
+  // first-order flux Jacobian to about the finite-difference step (1e-7 relative), for Roe,
+  // HLLC and AUSM+-up, on a grid moving with non-zero face speeds.
+  const std::string spec = "rectangle(nx=9,ny=7,type=mixed)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
+  const auto work = kernels::make_flow_workspace(dmesh);
+  const kernels::IdealGas gas{1.4};
+  auto prim = Kokkos::create_mirror_view(work.primitive);
+  auto dt = Kokkos::create_mirror_view(work.time_step);
+  auto residual = Kokkos::create_mirror_view(work.residual);
+  const auto& x = zone.zone.coordinates;
+  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+    prim(i, 0) = 1.0 + 0.2 * x[i].x + 0.1 * x[i].y;
+    prim(i, 1) = 0.5 + 0.3 * x[i].y;
+    prim(i, 2) = -0.2 + 0.25 * x[i].x;
+    prim(i, 3) = 0.7 + 0.1 * x[i].x * x[i].y;
+    dt(i) = 0.05 * (1.0 + 0.5 * x[i].x);
+    for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
+  }
+  Kokkos::deep_copy(work.primitive, prim);
+  Kokkos::deep_copy(work.time_step, dt);
+  Kokkos::deep_copy(work.residual, residual);
+  auto speeds = Kokkos::create_mirror_view(dmesh.edge_face_speeds);
+  for (std::size_t e = 0; e < speeds.extent(0); ++e) speeds(e) = 0.01 * std::cos(double(e));
+  dmesh.edge_face_speeds = decltype(dmesh.edge_face_speeds)("test::edge_speeds", speeds.extent(0));
+  Kokkos::deep_copy(dmesh.edge_face_speeds, speeds);
+  std::vector<kernels::PatchCondition<2>> patches;
+  for (std::size_t p = 0; p < zone.metrics.patches.size(); ++p) {
+    kernels::PatchCondition<2> c;
+    c.begin = dmesh.boundary_patch_offsets(p);
+    c.end = dmesh.boundary_patch_offsets(p + 1);
+    c.parameters.kind = kernels::BoundaryKind::SupersonicOutflow;
+    patches.push_back(c);
+  }
+  const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
+  const auto correction = [&](const auto& flux, kernels::ImplicitJacobian jacobian) {
+    kernels::ImplicitOptions options;
+    options.sweeps = 3;
+    options.jacobian = jacobian;
+    const auto smoother = kernels::make_implicit_smoother(dmesh, colouring, patches, options);
+    kernels::assemble_implicit_diagonal(dmesh, work, smoother, flux, gas);
+    kernels::implicit_solve(dmesh, work, smoother, work.residual, flux, gas);
+    return std::pair{Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), smoother.correction),
+                     smoother};
+  };
+  const kernels::FluxParameters parameters;
+  for (const kernels::FluxScheme scheme : kernels::all_flux_schemes) {
+    kernels::with_flux_scheme(scheme, parameters, [&](const auto& flux) {
+      const auto [stored, stored_smoother] = correction(flux, kernels::ImplicitJacobian::Stored);
+      const auto [free, free_smoother] = correction(flux, kernels::ImplicitJacobian::MatrixFree);
+      CHECK(stored_smoother.slot_flux.extent(0) == 0);
+      CHECK(free_smoother.slot_jacobian.extent(0) == 0);
+      const auto inverse = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                               stored_smoother.diagonal_inverse);
+      double size = 0.0, difference = 0.0, change = 0.0;
+      for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+        for (int v = 0; v < 4; ++v) {
+          size = std::max(size, std::abs(stored(i, v)));
+          difference = std::max(difference, std::abs(stored(i, v) - free(i, v)));
+          // The off-diagonal products matter: a point-Jacobi step D^-1 (-R) differs by O(1).
+          double jacobi = 0.0;
+          for (int c = 0; c < 4; ++c) jacobi -= inverse(i, v, c) * residual(i, c);
+          change = std::max(change, std::abs(stored(i, v) - jacobi));
+        }
+      }
+      INFO(kernels::to_string(scheme) << ": |dU| " << size << ", stored - matrix-free "
+                                      << difference << ", stored - point Jacobi " << change);
+      CHECK(size > 0.0);
+      CHECK(difference <= 1e-5 * size);
+      CHECK(change >= 1e-2 * size);
+      // Every slot's twin is the same edge at the edge's other node.
+      const auto twin =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stored_smoother.twin_slot);
+      const auto offsets =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.node_edge_offsets);
+      const auto node_edges =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.node_edges);
+      const auto edge_nodes =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.edge_nodes);
+      mesh::Index wrong = 0;
+      for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+        for (mesh::Index p = offsets(i); p < offsets(i + 1); ++p) {
+          const mesh::Index e = node_edges(p), t = twin(p);
+          const mesh::Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+          if (node_edges(t) != e || t < offsets(j) || t >= offsets(j + 1)) ++wrong;
+        }
+      }
+      CHECK(wrong == 0);
+      return 0;
+    });
+  }
 }
 
 TEST_CASE("relaxed implicit correction: per-node factors, or their minimum everywhere", "[unit]") {
