@@ -19,7 +19,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libhdf5-dev hdf5-tools libcgns-dev cgns-convert
   catch2 libyaml-cpp-dev libcli11-dev libfmt-dev libbenchmark-dev nlohmann-json3-dev
-  python3-matplotlib python3-h5py python3-numpy
+  python3-matplotlib python3-h5py python3-numpy python3-pyflakes
   clang clang-format clang-tidy libclang-rt-14-dev
 )
 

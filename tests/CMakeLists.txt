@@ -29,6 +29,14 @@ add_subdirectory(dynamics)
 add_subdirectory(chimera)
 add_subdirectory(cases)
 
+# Undefined names in the Python test, plot and benchmark scripts: the validation checks run only
+# with `-L validation`, so the default suite must catch a name they lost.
+file(GLOB_RECURSE REDYN_PYTHON_SOURCES CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/tests/*.py" "${PROJECT_SOURCE_DIR}/scripts/*.py"
+     "${PROJECT_SOURCE_DIR}/perf/*.py")
+add_test(NAME lint.python_names COMMAND /usr/bin/python3 -m pyflakes ${REDYN_PYTHON_SOURCES})
+set_tests_properties(lint.python_names PROPERTIES LABELS unit)
+
 if(REDYN_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

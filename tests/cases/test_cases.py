@@ -214,6 +214,11 @@ def naca0012_pitch(tmp):
         print(r.stderr[-1500:])
 
 
+# Theodorsen's function C(k) = F + iG (REFERENCES.md section 5, computed there with mpmath).
+THEODORSEN_C = {0.05: complex(0.90901, -0.13064), 0.1: complex(0.83192, -0.17230),
+                0.2: complex(0.72758, -0.18862)}
+
+
 def theodorsen_lift(k, a, circulatory_factor=1.0):
     """Cl/alpha of a thin airfoil pitching about a (semichords aft of mid-chord), Theodorsen
     in the Bisplinghoff-Ashley-Halfman form (dynamics/theodorsen.hpp), with the circulatory part
