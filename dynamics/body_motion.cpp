@@ -9,7 +9,15 @@ RigidTransform BodyMotion::transform_at(double t) const {
 }
 
 void BodyMotion::record_reaction(const Loads& loads) {
-  m_reaction = model().reaction(m_integrator.time(), m_integrator.vector(), loads);
+  m_reaction_recorded = true;
+  m_reaction_time = m_integrator.time();
+  m_reaction_state = m_integrator.vector();
+  m_reaction_loads = loads;
+}
+
+ConstraintReaction BodyMotion::reaction() const {
+  if (!m_reaction_recorded) return {};
+  return model().reaction(m_reaction_time, m_reaction_state, m_reaction_loads);
 }
 
 void BodyMotion::stage(int s, const Loads& loads) {

@@ -48,8 +48,10 @@ class BodyMotion {
   Eigen::Vector3d pivot_position() const { return m_integrator.vector().segment<3>(0); }
   /// \brief 2-D angle of attack of the body, degrees (nose-up positive = rotation about -z).
   double alpha_deg() const { return state().alpha_deg(); }
-  /// \brief Reaction of the constraints under the last loads handed over (at their state).
-  const ConstraintReaction& reaction() const { return m_reaction; }
+  /// \brief Reaction of the constraints under the last loads handed over (at their state);
+  ///        zero before any. Solved when asked, not at every stage (the time loop never reads
+  ///        it, and the solve would double the 6-DOF cost of a stage).
+  ConstraintReaction reaction() const;
 
   // Stepping: forwarded to RigidBodyIntegrator (see its protocol).
   int stage_count() const { return m_integrator.stage_count(); }
@@ -64,7 +66,11 @@ class BodyMotion {
   void record_reaction(const Loads& loads);
 
   RigidBodyIntegrator m_integrator;
-  ConstraintReaction m_reaction;
+  /// What reaction() needs: the last loads handed over and the state they acted on.
+  bool m_reaction_recorded = false;
+  double m_reaction_time = 0.0;
+  BodyVector m_reaction_state = BodyVector::Zero();
+  Loads m_reaction_loads;
 };
 
 }  // namespace redyn::dynamics

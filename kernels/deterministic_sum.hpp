@@ -7,6 +7,7 @@
 ///        anything else that feeds the output must not.
 
 #include "kernels/kokkos_compat.hpp"
+#include "kernels/small_kernels.hpp"
 #include "mesh/element_type.hpp"
 
 #include <array>
@@ -39,17 +40,28 @@ class DeterministicSum {
     if (end <= begin) return total;
     const Index blocks = (end - begin + block_size - 1) / block_size;
     const auto partials = m_partials;
-    Kokkos::parallel_for(
-        label, Kokkos::RangePolicy<ExecSpace>(0, blocks), KOKKOS_LAMBDA(const Index b) {
-          double sum[N] = {};
-          const Index first = begin + b * block_size;
-          const Index last = first + block_size < end ? first + block_size : end;
-          for (Index i = first; i < last; ++i) term(i, sum);
-          for (int k = 0; k < N; ++k) partials(b, k) = sum[k];
-        });
-    const auto used = std::make_pair(Index(0), blocks);
-    Kokkos::deep_copy(Kokkos::subview(m_host, used, Kokkos::ALL),
-                      Kokkos::subview(m_partials, used, Kokkos::ALL));
+    const auto block_sum = KOKKOS_LAMBDA(const Index b) {
+      double sum[N] = {};
+      const Index first = begin + b * block_size;
+      const Index last = first + block_size < end ? first + block_size : end;
+      for (Index i = first; i < last; ++i) term(i, sum);
+      for (int k = 0; k < N; ++k) partials(b, k) = sum[k];
+    };
+    // Few items (wall loads of a small grid, interface totals): one serial loop, not a
+    // parallel region per call (kernels/small_kernels.hpp); the blocks are the same.
+    // Kokkos takes the label as a std::string: kept in a member, whose capacity the first call
+    // sets, so that a call in the time loop allocates nothing.
+    m_label.assign(label);
+    detail::launch_small<ExecSpace>(end - begin, blocks, [&](const auto& policy) {
+      Kokkos::parallel_for(m_label, policy, block_sum);
+    });
+    if (m_host.data() != m_partials.data()) {
+      const auto used = std::make_pair(Index(0), blocks);
+      Kokkos::deep_copy(Kokkos::subview(m_host, used, Kokkos::ALL),
+                        Kokkos::subview(m_partials, used, Kokkos::ALL));
+    } else {
+      ExecSpace().fence();  // host memory: the partials are the mirror; only wait for them
+    }
     for (Index b = 0; b < blocks; ++b) {
       for (int k = 0; k < N; ++k) total[k] += m_host(b, k);
     }
@@ -57,6 +69,7 @@ class DeterministicSum {
   }
 
  private:
+  mutable std::string m_label;
   Kokkos::View<double* [N], memory_space> m_partials;
   typename Kokkos::View<double* [N], memory_space>::HostMirror m_host;
 };
