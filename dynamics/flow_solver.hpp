@@ -434,6 +434,8 @@ class FlowSolver {
   ///        Returns whether the blocks were formed.
   bool prepare_implicit_blocks(bool dual, bool invert) {
     const bool form = !dual || m_inner_count == 0 || m_case.time.inner_jacobian_updated;
+    // Allocated at the first implicit step, so that an explicit run holds no implicit arrays.
+    kernels::allocate_implicit_storage(m_implicit, m_mesh);
     if (form) {
       kernels::assemble_implicit_diagonal(m_mesh, m_work, m_implicit, m_flux, m_gas,
                                           dual ? m_bdf[0] / m_dual_dt : 0.0, invert);
@@ -806,6 +808,7 @@ class FlowSolver {
   static kernels::ImplicitOptions implicit_options(const FlowCase& c) {
     kernels::ImplicitOptions o;
     o.sweeps = c.time.implicit_sweeps;
+    o.deferred_storage = true;
     o.jacobian = c.time.implicit_jacobian_stored ? kernels::ImplicitJacobian::Stored
                                                  : kernels::ImplicitJacobian::MatrixFree;
     o.max_relative_change = c.time.max_relative_change;

@@ -50,6 +50,9 @@ struct ImplicitOptions {
   bool uniform_relaxation = false;
   /// Allocate room for the uninverted blocks (drivers that change some before inverting).
   bool keep_blocks = false;
+  /// Leave the step's arrays to allocate_implicit_storage() (a solver that may never take an
+  /// implicit step); else make_implicit_smoother() allocates them.
+  bool deferred_storage = false;
 };
 
 /// \brief The colouring, the boundary conditions per boundary entry, and the step's arrays.
@@ -73,32 +76,21 @@ struct ImplicitSmoother {
   /// Stored: the slot of the same edge at the edge's other node.
   Kokkos::View<Index*, memory_space> twin_slot;
   ImplicitOptions options;
+  bool storage_allocated = false;  ///< allocate_implicit_storage() ran
 
   bool stores_jacobian() const { return options.jacobian == ImplicitJacobian::Stored; }
 };
 
+/// \brief The per-node and per-slot arrays of the step (the slot blocks are nvar^2 doubles per
+///        node-edge slot), and the twin slots of stored blocks; once (ImplicitOptions::
+///        deferred_storage: at a solver's first implicit step, so explicit runs hold none).
 template <int Dim, class ExecSpace>
-ImplicitSmoother<Dim, ExecSpace> make_implicit_smoother(
-    const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const mesh::NodeColouring& colouring,
-    const std::vector<PatchCondition<Dim>>& patches, const ImplicitOptions& options) {
-  using S = ImplicitSmoother<Dim, ExecSpace>;
-  S s;
-  s.options = options;
-  s.colour_offsets = colouring.offsets;
-  s.colour_nodes = decltype(s.colour_nodes)("implicit::colour_nodes", colouring.nodes.size());
-  auto nodes = Kokkos::create_mirror_view(s.colour_nodes);
-  for (std::size_t k = 0; k < colouring.nodes.size(); ++k) nodes(k) = colouring.nodes[k];
-  Kokkos::deep_copy(s.colour_nodes, nodes);
-  s.entry_patch = decltype(s.entry_patch)("implicit::entry_patch", mesh.boundary_entry_count);
-  s.patch_parameters = decltype(s.patch_parameters)("implicit::patch_parameters", patches.size());
-  auto entry_patch = Kokkos::create_mirror_view(s.entry_patch);
-  auto parameters = Kokkos::create_mirror_view(s.patch_parameters);
-  for (std::size_t p = 0; p < patches.size(); ++p) {
-    parameters(p) = patches[p].parameters;
-    for (Index b = patches[p].begin; b < patches[p].end; ++b) entry_patch(b) = static_cast<int>(p);
+void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
+                               const mesh::DeviceMesh<Dim, ExecSpace>& mesh) {
+  if (s.storage_allocated) {
+    return;
   }
-  Kokkos::deep_copy(s.entry_patch, entry_patch);
-  Kokkos::deep_copy(s.patch_parameters, parameters);
+  s.storage_allocated = true;
   s.correction = decltype(s.correction)("implicit::correction", mesh.node_count);
   s.diagonal_inverse = decltype(s.diagonal_inverse)("implicit::diagonal_inverse", mesh.node_count);
   const auto slots = mesh.node_edges.extent(0);
@@ -125,8 +117,35 @@ ImplicitSmoother<Dim, ExecSpace> make_implicit_smoother(
   } else {
     s.slot_flux = decltype(s.slot_flux)("implicit::slot_flux", slots);
   }
-  if (options.keep_blocks) {
+  if (s.options.keep_blocks) {
     s.diagonal = decltype(s.diagonal)("implicit::diagonal", mesh.node_count);
+  }
+}
+
+template <int Dim, class ExecSpace>
+ImplicitSmoother<Dim, ExecSpace> make_implicit_smoother(
+    const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const mesh::NodeColouring& colouring,
+    const std::vector<PatchCondition<Dim>>& patches, const ImplicitOptions& options) {
+  using S = ImplicitSmoother<Dim, ExecSpace>;
+  S s;
+  s.options = options;
+  s.colour_offsets = colouring.offsets;
+  s.colour_nodes = decltype(s.colour_nodes)("implicit::colour_nodes", colouring.nodes.size());
+  auto nodes = Kokkos::create_mirror_view(s.colour_nodes);
+  for (std::size_t k = 0; k < colouring.nodes.size(); ++k) nodes(k) = colouring.nodes[k];
+  Kokkos::deep_copy(s.colour_nodes, nodes);
+  s.entry_patch = decltype(s.entry_patch)("implicit::entry_patch", mesh.boundary_entry_count);
+  s.patch_parameters = decltype(s.patch_parameters)("implicit::patch_parameters", patches.size());
+  auto entry_patch = Kokkos::create_mirror_view(s.entry_patch);
+  auto parameters = Kokkos::create_mirror_view(s.patch_parameters);
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    parameters(p) = patches[p].parameters;
+    for (Index b = patches[p].begin; b < patches[p].end; ++b) entry_patch(b) = static_cast<int>(p);
+  }
+  Kokkos::deep_copy(s.entry_patch, entry_patch);
+  Kokkos::deep_copy(s.patch_parameters, parameters);
+  if (!options.deferred_storage) {
+    allocate_implicit_storage(s, mesh);
   }
   return s;
 }

@@ -205,6 +205,18 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
     return std::pair{Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), smoother.correction),
                      smoother};
   };
+  {
+    // Deferred storage (a flow solver's, until its first implicit step): nothing per slot.
+    kernels::ImplicitOptions options;
+    options.deferred_storage = true;
+    auto deferred = kernels::make_implicit_smoother(dmesh, colouring, patches, options);
+    CHECK(deferred.slot_jacobian.extent(0) == 0);
+    CHECK(deferred.correction.extent(0) == 0);
+    kernels::allocate_implicit_storage(deferred, dmesh);
+    CHECK(deferred.slot_jacobian.extent(0) == dmesh.node_edges.extent(0));
+    CHECK(deferred.twin_slot.extent(0) == dmesh.node_edges.extent(0));
+    CHECK(deferred.correction.extent(0) == static_cast<std::size_t>(dmesh.node_count));
+  }
   const kernels::FluxParameters parameters;
   for (const kernels::FluxScheme scheme : kernels::all_flux_schemes) {
     kernels::with_flux_scheme(scheme, parameters, [&](const auto& flux) {
