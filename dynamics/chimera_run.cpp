@@ -306,7 +306,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
                 dt = std::min(dt, flow.grid(g).smallest_time_step());
               }
             }
-            if (c.time.end_time > 0.0 && t0 + dt > c.time.end_time) dt = c.time.end_time - t0;
+            dt = step_to_end_time(t0, dt, c.time.end_time);
             if (body && !prescribed) timed(result.coupling_seconds, [&] { body->begin_step(dt); });
           }
           if (body && !prescribed) {
@@ -327,9 +327,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       } else {
         // Dual time: BDF2 physical steps; every inner iteration of every grid, then coupling.
         double dt = c.time.time_step;
-        if (c.time.end_time > 0.0 && time_now() + dt > c.time.end_time) {
-          dt = c.time.end_time - time_now();
-        }
+        dt = step_to_end_time(time_now(), dt, c.time.end_time);
         const double t1 = time_now() + dt;
         if (body && !prescribed) timed(result.coupling_seconds, [&] { body->begin_step(dt); });
         if (body) move_grids(prescribed ? body->transform_at(t1) : body->transform());

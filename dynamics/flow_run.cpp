@@ -156,9 +156,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       } else {
         // Dual time stepping: BDF2 physical step, inner pseudo-time iterations.
         double dt = c.time.time_step;
-        if (c.time.end_time > 0.0 && solver.time() + dt > c.time.end_time) {
-          dt = c.time.end_time - solver.time();
-        }
+        dt = step_to_end_time(solver.time(), dt, c.time.end_time);
         const double t1 = solver.time() + dt;
         if (body && !prescribed) {
           if (!strong && !loose_started) {

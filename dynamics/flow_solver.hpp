@@ -4,6 +4,7 @@
 ///        step updates, residual norms and wall loads. The time loop with its outputs and
 ///        stopping rules is in flow_run.hpp; this is what one step needs.
 
+#include "dynamics/end_time.hpp"
 #include "dynamics/flow_case.hpp"
 #include "dynamics/initial_solution.hpp"
 #include "dynamics/rigid_transform.hpp"
@@ -255,7 +256,7 @@ class FlowSolver {
     if (hooks.before_stage) hooks.before_stage(0);
     evaluate_residual(cfl);
     double dt = fixed_dt > 0.0 ? fixed_dt : kernels::min_time_step(m_work, m_mesh.node_count);
-    if (end_time > 0.0 && m_time + dt > end_time) dt = end_time - m_time;
+    dt = step_to_end_time(m_time, dt, end_time);
     if (hooks.begin_step) hooks.begin_step(dt);
     StepReport report;
     report.residual = residual_norms();

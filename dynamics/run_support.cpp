@@ -1,5 +1,7 @@
 #include "dynamics/run_support.hpp"
 
+#include "dynamics/end_time.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -116,7 +118,7 @@ std::optional<std::string> StoppingRule::reason_after(const StepRecord& record, 
     if (m_periodicity) {
       if (auto reason = m_periodicity->observe(record)) return reason;
     }
-    if (m_time.end_time > 0.0 && record.time >= m_time.end_time) {
+    if (end_time_reached(record.time, m_time.end_time)) {
       const auto check = periodicity();
       if (check && check->change) {
         return fmt::format(
