@@ -65,6 +65,38 @@ void euler_jacobian(const kernels::Primitive<2>& w, double g, const double (&n)[
   }
 }
 
+/// A smooth, non-uniform subsonic state and non-uniform time steps dt_scale (1 + x / 2).
+template <class Work>
+void fill_smooth_state(const mesh::Zone& zone, const Work& work, double dt_scale) {
+  auto prim = Kokkos::create_mirror_view(work.primitive);
+  auto dt = Kokkos::create_mirror_view(work.time_step);
+  const auto& x = zone.coordinates;
+  for (mesh::Index i = 0; i < static_cast<mesh::Index>(x.size()); ++i) {
+    prim(i, 0) = 1.0 + 0.2 * x[i].x + 0.1 * x[i].y;
+    prim(i, 1) = 0.5 + 0.3 * x[i].y;
+    prim(i, 2) = -0.2 + 0.25 * x[i].x;
+    prim(i, 3) = 0.7 + 0.1 * x[i].x * x[i].y;
+    dt(i) = dt_scale * (1.0 + 0.5 * x[i].x);
+  }
+  Kokkos::deep_copy(work.primitive, prim);
+  Kokkos::deep_copy(work.time_step, dt);
+}
+
+/// Every patch a supersonic outflow (F_b = F(U_i).n_b).
+template <class DeviceMesh>
+std::vector<kernels::PatchCondition<2>> outflow_patches(const mesh::PreparedZone& zone,
+                                                        const DeviceMesh& dmesh) {
+  std::vector<kernels::PatchCondition<2>> patches;
+  for (std::size_t p = 0; p < zone.metrics.patches.size(); ++p) {
+    kernels::PatchCondition<2> c;
+    c.begin = dmesh.boundary_patch_offsets(p);
+    c.end = dmesh.boundary_patch_offsets(p + 1);
+    c.parameters.kind = kernels::BoundaryKind::SupersonicOutflow;
+    patches.push_back(c);
+  }
+  return patches;
+}
+
 }  // namespace
 
 TEST_CASE("implicit diagonal block by finite differences matches the analytic Jacobian", "[unit]") {
@@ -74,27 +106,10 @@ TEST_CASE("implicit diagonal block by finite differences matches the analytic Ja
   const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
   const auto work = kernels::make_flow_workspace(dmesh);
   const kernels::IdealGas gas{1.4};
-  // A smooth, non-uniform subsonic state and non-uniform time steps.
-  auto prim = Kokkos::create_mirror_view(work.primitive);
-  auto dt = Kokkos::create_mirror_view(work.time_step);
-  const auto& x = zone.zone.coordinates;
-  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
-    prim(i, 0) = 1.0 + 0.2 * x[i].x + 0.1 * x[i].y;
-    prim(i, 1) = 0.5 + 0.3 * x[i].y;
-    prim(i, 2) = -0.2 + 0.25 * x[i].x;
-    prim(i, 3) = 0.7 + 0.1 * x[i].x * x[i].y;
-    dt(i) = 0.01 * (1.0 + 0.5 * x[i].x);
-  }
-  Kokkos::deep_copy(work.primitive, prim);
-  Kokkos::deep_copy(work.time_step, dt);
-  std::vector<kernels::PatchCondition<2>> patches;
-  for (std::size_t p = 0; p < zone.metrics.patches.size(); ++p) {
-    kernels::PatchCondition<2> c;
-    c.begin = dmesh.boundary_patch_offsets(p);
-    c.end = dmesh.boundary_patch_offsets(p + 1);
-    c.parameters.kind = kernels::BoundaryKind::SupersonicOutflow;
-    patches.push_back(c);
-  }
+  fill_smooth_state(zone.zone, work, 0.01);
+  const auto prim = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.primitive);
+  const auto dt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.time_step);
+  const std::vector<kernels::PatchCondition<2>> patches = outflow_patches(zone, dmesh);
   const auto smoother = kernels::make_implicit_smoother(
       dmesh, mesh::colour_nodes(dmesh.node_count, zone.metrics.edges), patches, {});
   const LeftFluxWithDissipation flux;
@@ -167,33 +182,18 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
   auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
   const auto work = kernels::make_flow_workspace(dmesh);
   const kernels::IdealGas gas{1.4};
-  auto prim = Kokkos::create_mirror_view(work.primitive);
-  auto dt = Kokkos::create_mirror_view(work.time_step);
+  fill_smooth_state(zone.zone, work, 0.05);
   auto residual = Kokkos::create_mirror_view(work.residual);
   const auto& x = zone.zone.coordinates;
   for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
-    prim(i, 0) = 1.0 + 0.2 * x[i].x + 0.1 * x[i].y;
-    prim(i, 1) = 0.5 + 0.3 * x[i].y;
-    prim(i, 2) = -0.2 + 0.25 * x[i].x;
-    prim(i, 3) = 0.7 + 0.1 * x[i].x * x[i].y;
-    dt(i) = 0.05 * (1.0 + 0.5 * x[i].x);
     for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
   }
-  Kokkos::deep_copy(work.primitive, prim);
-  Kokkos::deep_copy(work.time_step, dt);
   Kokkos::deep_copy(work.residual, residual);
   auto speeds = Kokkos::create_mirror_view(dmesh.edge_face_speeds);
   for (std::size_t e = 0; e < speeds.extent(0); ++e) speeds(e) = 0.01 * std::cos(double(e));
   dmesh.edge_face_speeds = decltype(dmesh.edge_face_speeds)("test::edge_speeds", speeds.extent(0));
   Kokkos::deep_copy(dmesh.edge_face_speeds, speeds);
-  std::vector<kernels::PatchCondition<2>> patches;
-  for (std::size_t p = 0; p < zone.metrics.patches.size(); ++p) {
-    kernels::PatchCondition<2> c;
-    c.begin = dmesh.boundary_patch_offsets(p);
-    c.end = dmesh.boundary_patch_offsets(p + 1);
-    c.parameters.kind = kernels::BoundaryKind::SupersonicOutflow;
-    patches.push_back(c);
-  }
+  const std::vector<kernels::PatchCondition<2>> patches = outflow_patches(zone, dmesh);
   const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
   const auto correction = [&](const auto& flux, kernels::ImplicitJacobian jacobian) {
     kernels::ImplicitOptions options;
