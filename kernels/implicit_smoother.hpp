@@ -218,6 +218,17 @@ KOKKOS_INLINE_FUNCTION bool invert(double (&a)[N][N], double (&inv)[N][N]) {
   return true;
 }
 
+/// dU_i = D_i^-1 rhs: the point-implicit update of node i in a sweep.
+template <int N, class Inverse, class Correction>
+KOKKOS_INLINE_FUNCTION void apply_diagonal_inverse(const Inverse& inverse, const Correction& du,
+                                                   Index i, const double (&rhs)[N]) {
+  for (int r = 0; r < N; ++r) {
+    double x = 0.0;
+    for (int c = 0; c < N; ++c) x += inverse(i, r, c) * rhs[c];
+    du(i, r) = x;
+  }
+}
+
 }  // namespace detail
 
 /// \brief Forms and inverts the diagonal blocks V_i (1/dt_i + c) I + sum_j dF_ij/dU_i +
@@ -447,11 +458,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                   rhs[r] += product;
                 }
               }
-              for (int r = 0; r < nvar; ++r) {
-                double x = 0.0;
-                for (int c = 0; c < nvar; ++c) x += diagonal_inverse(i, r, c) * rhs[c];
-                du(i, r) = x;
-              }
+              detail::apply_diagonal_inverse(diagonal_inverse, du, i, rhs);
             });
         continue;
       }
@@ -487,11 +494,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
                   perturbed);
               for (int v = 0; v < nvar; ++v) rhs[v] -= (perturbed[v] - slot_flux(p, v)) / eps;
             }
-            for (int r = 0; r < nvar; ++r) {
-              double x = 0.0;
-              for (int c = 0; c < nvar; ++c) x += diagonal_inverse(i, r, c) * rhs[c];
-              du(i, r) = x;
-            }
+            detail::apply_diagonal_inverse(diagonal_inverse, du, i, rhs);
           });
     }
   }
