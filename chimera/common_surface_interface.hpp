@@ -156,7 +156,7 @@ InterfaceReport update_interface_overlap(CommonSurfaceInterface<Dim, ExecSpace>&
     c.last.reallocated = false;
     return what.coverage ? interface_coverage(c) : c.last;
   }
-  compat::ScopedRegion region("chimera::update_interface_overlap");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::update_interface_overlap"));
   if (what.side_a_moved) {
     update_interface_side_geometry(c.side_a, x_a);
   }

@@ -180,7 +180,7 @@ std::array<Index, 3> search_donors(OversetGrid<Dim, ExecSpace>& receiver, const 
   const auto orphans = r.orphans;
   const Index nr = r.receiver_count;
   Kokkos::parallel_scan(
-      "chimera::list_orphans", Policy(0, nr),
+      REDYN_LABEL("chimera::list_orphans"), Policy(0, nr),
       KOKKOS_LAMBDA(const Index t, Index& slot, const bool final) {
         const bool orphan = r.donor_element(t) < 0;
         if (final && orphan) {

@@ -24,7 +24,7 @@ void mark_layer(const mesh::DeviceMesh<Dim, ExecSpace>& m,
   const auto edges = m.node_edges;
   const auto edge_nodes = m.edge_nodes;
   Kokkos::parallel_for(
-      "chimera::fringe_layer", Kokkos::RangePolicy<ExecSpace>(0, m.node_count),
+      REDYN_LABEL("chimera::fringe_layer"), Kokkos::RangePolicy<ExecSpace>(0, m.node_count),
       KOKKOS_LAMBDA(const Index i) {
         int s = in(i);
         if (s == field_node) {
@@ -63,7 +63,7 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
       continue;
     }
     Kokkos::parallel_reduce(
-        "chimera::body_box_lower", Policy(0, nf),
+        REDYN_LABEL("chimera::body_box_lower"), Policy(0, nf),
         KOKKOS_LAMBDA(const Index f, double& v) {
           for (int l = 0; l < sizes(f); ++l) {
             v = compat::fmin(v, y(faces(f, l), k));
@@ -71,7 +71,7 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
         },
         Kokkos::Min<double>(lo[k]));
     Kokkos::parallel_reduce(
-        "chimera::body_box_upper", Policy(0, nf),
+        REDYN_LABEL("chimera::body_box_upper"), Policy(0, nf),
         KOKKOS_LAMBDA(const Index f, double& v) {
           for (int l = 0; l < sizes(f); ++l) {
             v = compat::fmax(v, y(faces(f, l), k));
@@ -88,7 +88,7 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
   const auto a = g.status;
   const auto b = g.status_work;
   Kokkos::parallel_for(
-      "chimera::hole_cut", Policy(0, m.node_count), KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("chimera::hole_cut"), Policy(0, m.node_count), KOKKOS_LAMBDA(const Index i) {
         int s = field_node;
         const Point<Dim> p = load_point<Dim>(x, i);
         bool in_box = nf > 0;
@@ -108,7 +108,7 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
   detail::mark_layer(m, b, a, fringe_layer1, fringe_layer2);
   const auto outer = g.outer_flag;
   Kokkos::parallel_for(
-      "chimera::outer_fringe", Policy(0, m.node_count), KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("chimera::outer_fringe"), Policy(0, m.node_count), KOKKOS_LAMBDA(const Index i) {
         b(i) = a(i) == field_node && outer(i) ? outer_layer1 : a(i);
       });
   detail::mark_layer(m, b, a, outer_layer1, outer_layer2);
@@ -116,7 +116,7 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
   const auto counts = g.counts;
   const Index n = m.node_count;
   Kokkos::parallel_scan(
-      "chimera::list_receivers", Policy(0, n),
+      REDYN_LABEL("chimera::list_receivers"), Policy(0, n),
       KOKKOS_LAMBDA(const Index i, Index& slot, const bool final) {
         const bool receives = a(i) >= fringe_layer1;
         if (final && receives) {

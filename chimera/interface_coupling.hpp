@@ -248,7 +248,7 @@ InterfaceReport couple_interface_states(
     CommonSurfaceInterface<Dim, ExecSpace>& c, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_a,
     const StateView& w_a, const mesh::DeviceMesh<Dim, ExecSpace>& mesh_b, const StateView& w_b,
     const PartnerGradients<Dim, ExecSpace>* gradients, bool measure) {
-  compat::ScopedRegion region("chimera::couple_interface");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::couple_interface"));
   constexpr int nvar = Dim + 2;
   const auto a = c.side_a;
   const auto b = c.side_b;
@@ -265,7 +265,7 @@ InterfaceReport couple_interface_states(
   }
   if (gradients == nullptr) {
     kernels::small_parallel_for<ExecSpace>(
-        "chimera::interface_coupling", n, KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::interface_coupling"), n, KOKKOS_LAMBDA(const Index e) {
           double num[nvar];
           if (e < na) {
             const Index node = a.entry_nodes(e);
@@ -320,7 +320,7 @@ InterfaceReport couple_interface_states(
     const kernels::IdealGas gas = gradients->gas;
     const bool mean = gradients->mode == PartnerStates::MeanGradient;
     kernels::small_parallel_for<ExecSpace>(
-        "chimera::interface_coupling_carried", n, KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::interface_coupling_carried"), n, KOKKOS_LAMBDA(const Index e) {
           double num[nvar], partner[nvar], xi[Dim], g_own[nvar][Dim], g_partner[nvar][Dim];
           if (e < na) {
             const Index node = a.entry_nodes(e);
@@ -390,7 +390,7 @@ InterfaceReport couple_interface_states(
         });
   }
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::interface_coupling_store", n, KOKKOS_LAMBDA(const Index e) {
+      REDYN_LABEL("chimera::interface_coupling_store"), n, KOKKOS_LAMBDA(const Index e) {
         if (e < na) {
           if (o.entry_offsets_a(e + 1) == o.entry_offsets_a(e)) {
             return;

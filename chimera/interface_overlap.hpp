@@ -388,7 +388,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     const auto stage_centroid = overlap.stage_centroid;
     const Index slots = overlap.stage_capacity;
     kernels::small_parallel_for<ExecSpace>(
-        "chimera::overlap_pieces", np, KOKKOS_LAMBDA(const Index p) {
+        REDYN_LABEL("chimera::overlap_pieces"), np, KOKKOS_LAMBDA(const Index p) {
           Point<Dim> lo, hi;
           detail::piece_query_box<Dim>(a, p, s, lo, hi);
           const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
@@ -421,8 +421,8 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     scan.np = np;
     scan.nb = nb;
     scan.slots = slots;
-    kernels::small_parallel_scan<ExecSpace>("chimera::overlap_offsets", np + 1 > nb ? np + 1 : nb,
-                                            scan, totals);
+    kernels::small_parallel_scan<ExecSpace>(REDYN_LABEL("chimera::overlap_offsets"),
+                                            np + 1 > nb ? np + 1 : nb, scan, totals);
   }
   const Index total = totals.a;
   const bool staged = totals.overflow == 0;
@@ -437,7 +437,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     // Some piece had more overlaps than staging slots: fill in place, evaluating the
     // candidates again in the same order (rare: the staging then grows for the next update).
     kernels::small_parallel_for<ExecSpace>(
-        "chimera::overlap_fill", np, KOKKOS_LAMBDA(const Index p) {
+        REDYN_LABEL("chimera::overlap_fill"), np, KOKKOS_LAMBDA(const Index p) {
           Point<Dim> lo, hi;
           detail::piece_query_box<Dim>(a, p, s, lo, hi);
           const detail::PieceQuery<Dim> pq = detail::piece_query<Dim>(a, p);
@@ -465,7 +465,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   // each sub-face into its side-B entry's list (atomic cursor; the lists are sorted below).
   const Index slots = o.stage_capacity;
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::overlap_entries_a", a.entry_count + 1, KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("chimera::overlap_entries_a"), a.entry_count + 1, KOKKOS_LAMBDA(const Index i) {
         o.entry_offsets_a(i) = o.piece_offsets(a.entry_piece_offsets(i));
         if (i == a.entry_count) {
           return;
@@ -503,7 +503,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     // Grow the staging to capacity_factor x the largest count of this update.
     Index largest = 0;
     kernels::small_parallel_reduce<ExecSpace>(
-        "chimera::overlap_largest_count", np,
+        REDYN_LABEL("chimera::overlap_largest_count"), np,
         KOKKOS_LAMBDA(const Index p, Index& m) {
           const Index n = o.piece_offsets(p + 1) - o.piece_offsets(p);
           m = m > n ? m : n;
@@ -517,7 +517,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   // Side B: each entry's list sorted by sub-face index (the order does not depend on the
   // atomics above), its covered measure summed in that order.
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::overlap_sort_b", nb, KOKKOS_LAMBDA(const Index j) {
+      REDYN_LABEL("chimera::overlap_sort_b"), nb, KOKKOS_LAMBDA(const Index j) {
         const Index first = o.entry_offsets_b(j), last = o.entry_offsets_b(j + 1);
         for (Index u = first + 1; u < last; ++u) {
           const Index v = o.by_b(u);

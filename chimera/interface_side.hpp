@@ -135,7 +135,7 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
   const auto measure = side.entry_measure;
   ItemExtents<Dim> extents;
   kernels::small_parallel_reduce<ExecSpace>(
-      "chimera::interface_side_geometry", side.entry_count,
+      REDYN_LABEL("chimera::interface_side_geometry"), side.entry_count,
       KOKKOS_LAMBDA(const Index e, ItemExtents<Dim>& bounds) {
         double length = 0.0;
         for (Index p = offsets(e); p < offsets(e + 1); ++p) {

@@ -131,7 +131,7 @@ template <int Dim, class ExecSpace, class VectorView>
 ItemExtents<Dim> item_extents(Index n, const VectorView& centroid, const VectorView& half_extent) {
   ItemExtents<Dim> e;
   kernels::small_parallel_reduce<ExecSpace>(
-      "chimera::bins_extents", n,
+      REDYN_LABEL("chimera::bins_extents"), n,
       KOKKOS_LAMBDA(const Index i, ItemExtents<Dim>& m) {
         for (int k = 0; k < Dim; ++k) {
           m.add(k, centroid(i, k), half_extent(i, k));
@@ -159,13 +159,13 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
   }
   const ItemBins<Dim, ExecSpace> b = bins;
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::bins_count", n, KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("chimera::bins_count"), n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.bin_of(load_point<Dim>(centroid, i));
         b.item_bin(i) = bin;
         Kokkos::atomic_add(&b.cursor(bin), Index(1));
       });
   kernels::small_parallel_scan<ExecSpace>(
-      "chimera::bins_offsets", b.bin_count,
+      REDYN_LABEL("chimera::bins_offsets"), b.bin_count,
       KOKKOS_LAMBDA(const Index bin, Index& sum, const bool final) {
         const Index count = b.cursor(bin);
         if (final) {
@@ -178,13 +178,13 @@ void rebuild_item_bins(ItemBins<Dim, ExecSpace>& bins, Index n, const VectorView
         }
       });
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::bins_fill", n, KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("chimera::bins_fill"), n, KOKKOS_LAMBDA(const Index i) {
         const Index bin = b.item_bin(i);
         const Index slot = Kokkos::atomic_fetch_add(&b.cursor(bin), Index(1));
         b.items(b.offsets(bin) + slot) = i;
       });
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::bins_sort", b.bin_count, KOKKOS_LAMBDA(const Index bin) {
+      REDYN_LABEL("chimera::bins_sort"), b.bin_count, KOKKOS_LAMBDA(const Index bin) {
         for (Index s = b.offsets(bin) + 1; s < b.offsets(bin + 1); ++s) {
           const Index v = b.items(s);
           Index t = s;

@@ -58,7 +58,7 @@ template <int Dim, class ExecSpace>
 std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace>& a,
                                                   const mesh::DeviceMesh<Dim, ExecSpace>& mesh0,
                                                   const mesh::DeviceMesh<Dim, ExecSpace>& mesh1) {
-  compat::ScopedRegion region("chimera::assemble_overset");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::assemble_overset"));
   const mesh::DeviceMesh<Dim, ExecSpace>* meshes[2] = {&mesh0, &mesh1};
   std::array<OversetGridReport, 2> reports;
   for (int g = 0; g < 2; ++g) {
@@ -83,7 +83,7 @@ std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace
       const auto counts = grid.counts;
       Kokkos::deep_copy(counts, Index(0));
       Kokkos::parallel_for(
-          "chimera::status_counts", Kokkos::RangePolicy<ExecSpace>(0, grid.node_count),
+          REDYN_LABEL("chimera::status_counts"), Kokkos::RangePolicy<ExecSpace>(0, grid.node_count),
           KOKKOS_LAMBDA(const Index i) { Kokkos::atomic_add(&counts(status(i)), Index(1)); });
       const auto h = grid.counts_host;
       Kokkos::deep_copy(h, counts);
@@ -112,7 +112,7 @@ std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace
 template <int Dim, class ExecSpace, class PrimitiveView>
 void interpolate_fringes(const OversetAssembly<Dim, ExecSpace>& a, const PrimitiveView& prim0,
                          const PrimitiveView& prim1) {
-  compat::ScopedRegion region("chimera::interpolate_fringes");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::interpolate_fringes"));
   constexpr int nvar = Dim + 2;
   for (int g = 0; g < 2; ++g) {
     const PrimitiveView target = g == 0 ? prim0 : prim1;
@@ -122,8 +122,8 @@ void interpolate_fringes(const OversetAssembly<Dim, ExecSpace>& a, const Primiti
     const auto nodes = a.grids[g].donor_nodes;
     const auto weights = a.grids[g].donor_weights;
     Kokkos::parallel_for(
-        "chimera::interpolate_fringe", Kokkos::RangePolicy<ExecSpace>(0, a.grids[g].receiver_count),
-        KOKKOS_LAMBDA(const Index t) {
+        REDYN_LABEL("chimera::interpolate_fringe"),
+        Kokkos::RangePolicy<ExecSpace>(0, a.grids[g].receiver_count), KOKKOS_LAMBDA(const Index t) {
           if (donor(t) < 0) {
             return;
           }

@@ -82,7 +82,7 @@ void update_element_geometry(const OversetGrid<Dim, ExecSpace>& g, const Coordin
   const auto centroid = g.element_centroid;
   const auto extent = g.element_half_extent;
   Kokkos::parallel_for(
-      "chimera::element_geometry", Kokkos::RangePolicy<ExecSpace>(0, g.element_count),
+      REDYN_LABEL("chimera::element_geometry"), Kokkos::RangePolicy<ExecSpace>(0, g.element_count),
       KOKKOS_LAMBDA(const Index e) {
         const int n = element_node_count(type(e));
         Point<Dim> lo = load_point<Dim>(x, nodes(offsets(e))), hi = lo;

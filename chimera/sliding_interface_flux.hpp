@@ -37,7 +37,7 @@ void compute_sub_face_speeds(const CommonSurfaceInterface<Dim, ExecSpace>& c,
   const auto o = c.overlap;
   const RigidFaceMotion m = motion;
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::sub_face_speeds", o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
+      REDYN_LABEL("chimera::sub_face_speeds"), o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
         double r[3] = {0.0, 0.0, 0.0}, v[3];
         for (int k = 0; k < Dim; ++k) {
           r[k] = o.sub_centroid(s, k) - m.centre[k];
@@ -68,7 +68,7 @@ void launch_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
   const auto f = c.sub_flux;
   const kernels::IdealGas g = gas;
   kernels::small_simd_parallel_for<ExecSpace>(
-      "chimera::sub_face_flux", o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
+      REDYN_LABEL("chimera::sub_face_flux"), o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
         const Index ni = a.entry_nodes(o.sub_entry_a(s));
         const Index nj = b.entry_nodes(o.sub_entry_b(s));
         kernels::Primitive<Dim> ql, qr;
@@ -154,7 +154,7 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
                                   const Flux& flux, const kernels::IdealGas& gas,
                                   const SpeedView& face_speed, const ResidualView& residual_a,
                                   const ResidualView& residual_b) {
-  compat::ScopedRegion region("chimera::sliding_interface_fluxes");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::sliding_interface_fluxes"));
   detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
   const auto a = c.side_a;
   const auto b = c.side_b;
@@ -162,7 +162,8 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
   const auto f = c.sub_flux;
   const Index na = a.entry_count;
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::sliding_interface_gather", na + b.entry_count, KOKKOS_LAMBDA(const Index e) {
+      REDYN_LABEL("chimera::sliding_interface_gather"), na + b.entry_count,
+      KOKKOS_LAMBDA(const Index e) {
         detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
       });
 }
@@ -316,10 +317,10 @@ std::array<double, Dim + 2> add_interface_closure_fluxes(
     const PrimitiveView& prim_b, const kernels::IdealGas& gas, const SpeedView& face_speed,
     const SideMotion& motion_a, const SideMotion& motion_b, const ResidualView& residual_a,
     const ResidualView& residual_b, bool measure = true) {
-  compat::ScopedRegion region("chimera::interface_closure_fluxes");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::interface_closure_fluxes"));
   const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
       c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
-  kernels::small_parallel_for<ExecSpace>("chimera::interface_closure",
+  kernels::small_parallel_for<ExecSpace>(REDYN_LABEL("chimera::interface_closure"),
                                          c.side_a.entry_count + c.side_b.entry_count, closure);
   if (!measure) return {};
   return detail::closure_total(c);
@@ -338,7 +339,7 @@ std::array<double, Dim + 2> add_conservative_interface_fluxes(
     const PrimitiveView& prim_b, const Flux& flux, const kernels::IdealGas& gas,
     const SpeedView& face_speed, const SideMotion& motion_a, const SideMotion& motion_b,
     const ResidualView& residual_a, const ResidualView& residual_b, bool measure = true) {
-  compat::ScopedRegion region("chimera::conservative_interface_fluxes");
+  compat::ScopedRegion region(REDYN_LABEL("chimera::conservative_interface_fluxes"));
   detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
   const auto a = c.side_a;
   const auto b = c.side_b;
@@ -348,7 +349,8 @@ std::array<double, Dim + 2> add_conservative_interface_fluxes(
   const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(
       c, prim_a, prim_b, gas, face_speed, motion_a, motion_b, residual_a, residual_b);
   kernels::small_parallel_for<ExecSpace>(
-      "chimera::interface_gather_closure", na + b.entry_count, KOKKOS_LAMBDA(const Index e) {
+      REDYN_LABEL("chimera::interface_gather_closure"), na + b.entry_count,
+      KOKKOS_LAMBDA(const Index e) {
         detail::gather_entry_sub_face_fluxes<Dim>(a, b, o, f, na, e, residual_a, residual_b);
         closure(e);
       });

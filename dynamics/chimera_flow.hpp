@@ -369,8 +369,8 @@ class ChimeraFlow {
     const auto dt = s.workspace().time_step;
     const auto v = s.device_mesh().dual_volumes;
     Kokkos::parallel_for(
-        "chimera::scatter_per_volume", Kokkos::RangePolicy<ExecSpace>(0, side.entry_count),
-        KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::scatter_per_volume"),
+        Kokkos::RangePolicy<ExecSpace>(0, side.entry_count), KOKKOS_LAMBDA(const Index e) {
           const Index i = nodes(e);
           for (int k = 0; k < nvar; ++k) {
             scratch(i, k) = time_steps ? (k == 0 ? 1.0 / dt(i) : 0.0) : r(i, k) / v(i);
@@ -384,8 +384,8 @@ class ChimeraFlow {
     const auto d = s.implicit_blocks();
     const auto v = s.device_mesh().dual_volumes;
     Kokkos::parallel_for(
-        "chimera::scatter_block_row", Kokkos::RangePolicy<ExecSpace>(0, side.entry_count),
-        KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::scatter_block_row"),
+        Kokkos::RangePolicy<ExecSpace>(0, side.entry_count), KOKKOS_LAMBDA(const Index e) {
           const Index i = nodes(e);
           for (int k = 0; k < nvar; ++k) scratch(i, k) = d(i, row, k) / v(i);
         });
@@ -396,8 +396,8 @@ class ChimeraFlow {
     const auto d = s.implicit_blocks();
     const auto v = s.device_mesh().dual_volumes;
     Kokkos::parallel_for(
-        "chimera::gather_block_row", Kokkos::RangePolicy<ExecSpace>(0, side.entry_count),
-        KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::gather_block_row"),
+        Kokkos::RangePolicy<ExecSpace>(0, side.entry_count), KOKKOS_LAMBDA(const Index e) {
           const Index i = nodes(e);
           for (int k = 0; k < nvar; ++k) d(i, row, k) = v(i) * scratch(i, k);
         });
@@ -411,8 +411,8 @@ class ChimeraFlow {
     const auto dt = s.workspace().time_step;
     const auto v = s.device_mesh().dual_volumes;
     Kokkos::parallel_for(
-        "chimera::gather_per_volume", Kokkos::RangePolicy<ExecSpace>(0, side.entry_count),
-        KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("chimera::gather_per_volume"),
+        Kokkos::RangePolicy<ExecSpace>(0, side.entry_count), KOKKOS_LAMBDA(const Index e) {
           const Index i = nodes(e);
           if (time_steps) {
             dt(i) = 1.0 / scratch(i, 0);
@@ -432,7 +432,7 @@ class ChimeraFlow {
     const auto status = g.status;
     const kernels::IdealGas gas = s.gas();
     Kokkos::parallel_for(
-        "chimera::overset_states", Kokkos::RangePolicy<ExecSpace>(0, s.node_count()),
+        REDYN_LABEL("chimera::overset_states"), Kokkos::RangePolicy<ExecSpace>(0, s.node_count()),
         KOKKOS_LAMBDA(const Index i) {
           const int st = status(i);
           if (st == chimera::field_node) return;

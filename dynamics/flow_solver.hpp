@@ -167,7 +167,7 @@ class FlowSolver {
       const auto r = m_work.residual;
       const auto status = m_blanking;
       Kokkos::parallel_for(
-          "flow::blank_residual", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+          REDYN_LABEL("flow::blank_residual"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
           KOKKOS_LAMBDA(const Index i) {
             if (status(i) != 0) {
               for (int k = 0; k < nvar; ++k) r(i, k) = 0.0;
@@ -486,8 +486,8 @@ class FlowSolver {
         const auto un = m_u_n;
         const auto unm1 = m_u_nm1;
         Kokkos::parallel_for(
-            "flow::extrapolate_iterate", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
-            KOKKOS_LAMBDA(const Index i) {
+            REDYN_LABEL("flow::extrapolate_iterate"),
+            Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count), KOKKOS_LAMBDA(const Index i) {
               for (int k = 0; k < nvar; ++k) u(i, k) = un(i, k) + r * (un(i, k) - unm1(i, k));
             });
         if (kernels::first_invalid_node(m_work, m_mesh.node_count, m_gas) >= 0) {
@@ -525,8 +525,8 @@ class FlowSolver {
       const auto v = m_mesh.dual_volumes;
       const double a0 = m_bdf[0] / m_dual_dt, a1 = m_bdf[1] / m_dual_dt, a2 = m_bdf[2] / m_dual_dt;
       Kokkos::parallel_for(
-          "flow::unsteady_residual", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
-          KOKKOS_LAMBDA(const Index i) {
+          REDYN_LABEL("flow::unsteady_residual"),
+          Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count), KOKKOS_LAMBDA(const Index i) {
             for (int k = 0; k < n; ++k) {
               r(i, k) += v(i) * (a0 * u(i, k) + a1 * un(i, k) + a2 * unm1(i, k));
             }
@@ -745,7 +745,7 @@ class FlowSolver {
   /// \brief y <- y + a x.
   void axpy(const StateView& y, double a, const StateView& x) const {
     Kokkos::parallel_for(
-        "flow::krylov_axpy", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        REDYN_LABEL("flow::krylov_axpy"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
         KOKKOS_LAMBDA(const Index i) {
           for (int v = 0; v < nvar; ++v) y(i, v) += a * x(i, v);
         });
@@ -753,7 +753,7 @@ class FlowSolver {
   /// \brief y <- a x (y may be x).
   void scale_into(const StateView& y, const StateView& x, double a) const {
     Kokkos::parallel_for(
-        "flow::krylov_scale", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        REDYN_LABEL("flow::krylov_scale"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
         KOKKOS_LAMBDA(const Index i) {
           for (int v = 0; v < nvar; ++v) y(i, v) = a * x(i, v);
         });
@@ -776,13 +776,13 @@ class FlowSolver {
     }
     const double eps = 1e-7 * (1.0 + u_norm) / z_norm;
     Kokkos::parallel_for(
-        "flow::krylov_perturb", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        REDYN_LABEL("flow::krylov_perturb"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
         KOKKOS_LAMBDA(const Index i) {
           for (int v = 0; v < nvar; ++v) u(i, v) = u0(i, v) + eps * z(i, v);
         });
     evaluate_residual(0.0, false);
     Kokkos::parallel_for(
-        "flow::krylov_product", Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        REDYN_LABEL("flow::krylov_product"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
         KOKKOS_LAMBDA(const Index i) {
           const double d = volumes(i) / dt(i);
           for (int v = 0; v < nvar; ++v) w(i, v) = d * z(i, v) + (r(i, v) - r0(i, v)) / eps;

@@ -32,7 +32,7 @@ void compute_primitives(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count
   const auto u = w.conservative;
   const auto prim = w.primitive;
   Kokkos::parallel_for(
-      "kernels::primitives", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+      REDYN_LABEL("kernels::primitives"), Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i) {
         store(prim, i, to_primitive(load_conservative<Dim>(u, i), gas));
       });
@@ -54,7 +54,7 @@ void launch_edge_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto wave_speed = w.edge_wave_speed;
   const auto face_speeds = mesh.edge_face_speeds;
   simd_parallel_for<ExecSpace>(
-      "kernels::edge_fluxes", mesh.edge_count, KOKKOS_LAMBDA(const Index e) {
+      REDYN_LABEL("kernels::edge_fluxes"), mesh.edge_count, KOKKOS_LAMBDA(const Index e) {
         const Index i = edge_nodes(e, 0);
         const Index j = edge_nodes(e, 1);
         Vector<Dim> n;
@@ -127,8 +127,8 @@ void compute_boundary_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   for (const PatchCondition<Dim>& patch : patches) {
     const BoundaryParameters<Dim> bc = patch.parameters;
     Kokkos::parallel_for(
-        "kernels::boundary_fluxes", Kokkos::RangePolicy<ExecSpace>(patch.begin, patch.end),
-        KOKKOS_LAMBDA(const Index b) {
+        REDYN_LABEL("kernels::boundary_fluxes"),
+        Kokkos::RangePolicy<ExecSpace>(patch.begin, patch.end), KOKKOS_LAMBDA(const Index b) {
           Vector<Dim> n;
           double area2 = 0.0;
           for (int k = 0; k < Dim; ++k) {
@@ -166,7 +166,7 @@ void gather_residual(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto residual = w.residual;
   const auto time_step = w.time_step;
   Kokkos::parallel_for(
-      "kernels::gather_residual", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("kernels::gather_residual"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
         double r[nvar] = {};
         double speed = 0.0;

@@ -200,7 +200,7 @@ void update_gradient_operator(GradientOperator<Dim, ExecSpace>& op,
     const auto stencil = op.edge_vectors;
     const int p = op.least_squares_weight_exponent;
     Kokkos::parallel_for(
-        "kernels::gradient_operator::least_squares_weights",
+        REDYN_LABEL("kernels::gradient_operator::least_squares_weights"),
         Kokkos::RangePolicy<ExecSpace>(0, mesh.edge_count), KOKKOS_LAMBDA(const Index e) {
           double dx[Dim];
           double length2 = 0.0;
@@ -223,8 +223,8 @@ void update_gradient_operator(GradientOperator<Dim, ExecSpace>& op,
   const bool plain = op.method == GradientMethod::PlainGreenGauss;
   const double tolerance = op.rank_tolerance;
   Kokkos::parallel_for(
-      "kernels::gradient_operator::matrices", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
-      KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("kernels::gradient_operator::matrices"),
+      Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
         double b[Dim][Dim] = {};
         double directions[Dim][Dim] = {};
         for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
@@ -275,7 +275,7 @@ void update_gradient_operator(GradientOperator<Dim, ExecSpace>& op,
       });
   Index first_bad = 0;
   Kokkos::parallel_reduce(
-      "kernels::gradient_operator::first_bad_node",
+      REDYN_LABEL("kernels::gradient_operator::first_bad_node"),
       Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
         if (status(i) != stencil_ok && i < m) m = i;
@@ -285,7 +285,8 @@ void update_gradient_operator(GradientOperator<Dim, ExecSpace>& op,
   if (first_bad >= mesh.node_count) return;
   Index bad_count = 0;
   Kokkos::parallel_reduce(
-      "kernels::gradient_operator::bad_nodes", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("kernels::gradient_operator::bad_nodes"),
+      Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i, Index& n) { n += status(i) != stencil_ok ? 1 : 0; }, bad_count);
   // The error path only: whole host copies are simpler than subviews.
   const auto host_status = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), status);
@@ -359,7 +360,7 @@ void compute_gradients(const GradientOperator<Dim, ExecSpace>& op,
   const auto node_edge_offsets = mesh.node_edge_offsets;
   const auto node_edges = mesh.node_edges;
   Kokkos::parallel_for(
-      "kernels::compute_gradients", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("kernels::compute_gradients"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
         double wi[nvar];
         for (int v = 0; v < nvar; ++v) wi[v] = w(i, v);

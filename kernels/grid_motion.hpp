@@ -142,8 +142,8 @@ void move_grid(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     const auto x0 = g.coordinates;
     const auto x = mesh.coordinates;
     Kokkos::parallel_for(
-        "kernels::move_grid::coordinates", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
-        KOKKOS_LAMBDA(const Index i) {
+        REDYN_LABEL("kernels::move_grid::coordinates"),
+        Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
           for (int k = 0; k < Dim; ++k) {
             double v = m.translation[k];
             for (int l = 0; l < Dim; ++l) v += m.rotation[k][l] * (x0(i, l) - m.reference[l]);
@@ -175,7 +175,7 @@ void move_grid(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     const auto b0 = g.gradient_inverse_matrices;
     const auto b = gradient.inverse_matrices;
     Kokkos::parallel_for(
-        "kernels::move_grid::gradient_matrices",
+        REDYN_LABEL("kernels::move_grid::gradient_matrices"),
         Kokkos::RangePolicy<ExecSpace>(0, static_cast<Index>(b.extent(0))),
         KOKKOS_LAMBDA(const Index i) {
           double rb[Dim][Dim];
@@ -199,8 +199,8 @@ void move_grid(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     const auto c0 = g.gradient_edge_vectors;
     const auto c = gradient.edge_vectors;
     Kokkos::parallel_for(
-        "kernels::move_grid::gradient_stencils", Kokkos::RangePolicy<ExecSpace>(0, mesh.edge_count),
-        KOKKOS_LAMBDA(const Index e) {
+        REDYN_LABEL("kernels::move_grid::gradient_stencils"),
+        Kokkos::RangePolicy<ExecSpace>(0, mesh.edge_count), KOKKOS_LAMBDA(const Index e) {
           double v[Dim];
           for (int k = 0; k < Dim; ++k) {
             v[k] = 0.0;

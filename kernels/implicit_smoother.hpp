@@ -102,8 +102,8 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
     const auto node_edges = mesh.node_edges;
     const auto twin_slot = s.twin_slot;
     Kokkos::parallel_for(
-        "kernels::implicit_twin_slots", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
-        KOKKOS_LAMBDA(const Index i) {
+        REDYN_LABEL("kernels::implicit_twin_slots"),
+        Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
           for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
             const Index e = node_edges(p);
             const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
@@ -270,7 +270,7 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const double c_t = time_derivative_coefficient;
   constexpr double relative_step = 1e-7;
   Kokkos::parallel_for(
-      "kernels::implicit_diagonal", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("kernels::implicit_diagonal"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
         const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
         const Conservative<Dim> qi = to_conservative(wi, gas);
@@ -352,8 +352,8 @@ void invert_implicit_diagonal(const ImplicitSmoother<Dim, ExecSpace>& s, Index n
   const auto diagonal = s.diagonal;
   const auto diagonal_inverse = s.diagonal_inverse;
   Kokkos::parallel_for(
-      "kernels::implicit_invert_diagonal", Kokkos::RangePolicy<ExecSpace>(0, node_count),
-      KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("kernels::implicit_invert_diagonal"),
+      Kokkos::RangePolicy<ExecSpace>(0, node_count), KOKKOS_LAMBDA(const Index i) {
         double d[nvar][nvar], inv[nvar][nvar];
         for (int r = 0; r < nvar; ++r) {
           for (int c = 0; c < nvar; ++c) d[r][c] = diagonal(i, r, c);
@@ -391,8 +391,8 @@ void update_implicit_slot_fluxes(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto prim = w.primitive;
   const auto slot_flux = s.slot_flux;
   Kokkos::parallel_for(
-      "kernels::implicit_slot_fluxes", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
-      KOKKOS_LAMBDA(const Index i) {
+      REDYN_LABEL("kernels::implicit_slot_fluxes"),
+      Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
         const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
         for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
           const Index e = node_edges(p);
@@ -440,7 +440,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
       if (s.stores_jacobian()) {
         // -dF_ij/dU_j dU_j = +dF_ji/dU_j dU_j, the block of the edge's slot at node j.
         Kokkos::parallel_for(
-            "kernels::implicit_stored_colour_sweep",
+            REDYN_LABEL("kernels::implicit_stored_colour_sweep"),
             Kokkos::RangePolicy<ExecSpace>(s.colour_offsets[colour], s.colour_offsets[colour + 1]),
             KOKKOS_LAMBDA(const Index q) {
               const Index i = nodes(q);
@@ -463,7 +463,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
         continue;
       }
       Kokkos::parallel_for(
-          "kernels::implicit_colour_sweep",
+          REDYN_LABEL("kernels::implicit_colour_sweep"),
           Kokkos::RangePolicy<ExecSpace>(s.colour_offsets[colour], s.colour_offsets[colour + 1]),
           KOKKOS_LAMBDA(const Index q) {
             const Index i = nodes(q);
@@ -544,7 +544,8 @@ CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& 
   CorrectionReport report;
   if (s.options.uniform_relaxation) {
     Kokkos::parallel_reduce(
-        "kernels::implicit_relaxation_factor", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+        REDYN_LABEL("kernels::implicit_relaxation_factor"),
+        Kokkos::RangePolicy<ExecSpace>(0, node_count),
         KOKKOS_LAMBDA(const Index i, double& smallest) {
           double d[nvar];
           for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
@@ -556,7 +557,8 @@ CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& 
     // The count is the per-node one (how many nodes set or shared the limit); one reducer per
     // reduction, as Kokkos 3.4 has no multi-reducer parallel_reduce.
     Kokkos::parallel_reduce(
-        "kernels::implicit_apply_uniform_correction", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+        REDYN_LABEL("kernels::implicit_apply_uniform_correction"),
+        Kokkos::RangePolicy<ExecSpace>(0, node_count),
         KOKKOS_LAMBDA(const Index i, Index& count) {
           const Conservative<Dim> q = load_conservative<Dim>(u, i);
           double d[nvar];
@@ -568,7 +570,8 @@ CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& 
     return report;
   }
   Kokkos::parallel_reduce(
-      "kernels::implicit_apply_correction", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+      REDYN_LABEL("kernels::implicit_apply_correction"),
+      Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& count) {
         const Conservative<Dim> q = load_conservative<Dim>(u, i);
         double d[nvar];

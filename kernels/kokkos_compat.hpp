@@ -70,6 +70,16 @@ class ScopedKokkos {
   ScopedKokkos& operator=(const ScopedKokkos&) = delete;
 };
 
+/// \brief A kernel or region label as a std::string built once per call site. Kokkos takes
+///        labels as `const std::string&`, so a string literal longer than the small-string
+///        buffer (15 characters in libstdc++) would allocate a temporary at every launch, and
+///        the time loop must not allocate (tests/dynamics/test_no_allocation.cpp).
+#define REDYN_LABEL(text)                            \
+  ([]() -> const std::string& {                      \
+    static const std::string redyn_label_text(text); \
+    return redyn_label_text;                         \
+  }())
+
 /// \brief RAII profiling region (Kokkos::Profiling::ScopedRegion is newer than 3.4).
 class ScopedRegion {
  public:

@@ -223,11 +223,11 @@ Settings<Dim> settings(const Limiter<Dim, ExecSpace>& limiter, const PrimitiveVi
     for (int v = 0; v < nvar; ++v) {
       double lo = 0.0, hi = 0.0;
       Kokkos::parallel_reduce(
-          "kernels::limiter_wang_range", nodes,
+          REDYN_LABEL("kernels::limiter_wang_range"), nodes,
           KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmin(m, w(i, v)); },
           Kokkos::Min<double>(lo));
       Kokkos::parallel_reduce(
-          "kernels::limiter_wang_range", nodes,
+          REDYN_LABEL("kernels::limiter_wang_range"), nodes,
           KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmax(m, w(i, v)); },
           Kokkos::Max<double>(hi));
       const double e = limiter.wang_epsilon * (hi - lo);
@@ -324,7 +324,7 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
   const Kokkos::RangePolicy<ExecSpace> nodes(0, mesh.node_count);
   if (limiter.type == LimiterType::None || limiter.type == LimiterType::VanAlbada) {
     Kokkos::parallel_for(
-        "kernels::limiter_none", nodes, KOKKOS_LAMBDA(const Index i) {
+        REDYN_LABEL("kernels::limiter_none"), nodes, KOKKOS_LAMBDA(const Index i) {
           for (int v = 0; v < nvar; ++v) phi(i, v) = 1.0;
         });
     return;

@@ -301,7 +301,8 @@ Index count_first_order_edges(const ViewArgument<const int*, ExecSpace>& first_o
                               Index edge_count) {
   Index count = 0;
   Kokkos::parallel_reduce(
-      "kernels::count_first_order_edges", Kokkos::RangePolicy<ExecSpace>(0, edge_count),
+      REDYN_LABEL("kernels::count_first_order_edges"),
+      Kokkos::RangePolicy<ExecSpace>(0, edge_count),
       KOKKOS_LAMBDA(const Index e, Index& n) { n += first_order_edges(e) != 0 ? 1 : 0; }, count);
   return count;
 }

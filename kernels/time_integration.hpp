@@ -27,7 +27,7 @@ void update_stage(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto dt_local = w.time_step;
   const auto volumes = mesh.dual_volumes;
   Kokkos::parallel_for(
-      "kernels::update_stage", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("kernels::update_stage"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
         const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
         const double scale = c * dt / volumes(i);
@@ -42,7 +42,7 @@ Index first_invalid_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_coun
   const auto u = w.conservative;
   Index first = node_count;
   Kokkos::parallel_reduce(
-      "kernels::first_invalid_node", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+      REDYN_LABEL("kernels::first_invalid_node"), Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
         const Primitive<Dim> p = to_primitive(load_conservative<Dim>(u, i), gas);
         bool ok = p.rho > 0.0 && p.p > 0.0 && compat::isfinite(p.rho) && compat::isfinite(p.p);
@@ -71,7 +71,7 @@ NodeResidual largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
   NodeResidual largest;
   double value = 0.0;
   Kokkos::parallel_reduce(
-      "kernels::largest_density_residual", Policy(0, node_count),
+      REDYN_LABEL("kernels::largest_density_residual"), Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, double& m) {
         const double x = compat::abs(r(i, 0) / volumes(i));
         m = x > m ? x : m;
@@ -79,7 +79,7 @@ NodeResidual largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
       Kokkos::Max<double>(value));
   Index node = node_count;
   Kokkos::parallel_reduce(
-      "kernels::largest_density_residual_node", Policy(0, node_count),
+      REDYN_LABEL("kernels::largest_density_residual_node"), Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
         if (compat::abs(r(i, 0) / volumes(i)) == value && i < m) m = i;
       },
@@ -96,7 +96,7 @@ double min_time_step(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count) {
   const auto dt = w.time_step;
   double m = 0.0;
   Kokkos::parallel_reduce(
-      "kernels::min_time_step", Kokkos::RangePolicy<ExecSpace>(0, node_count),
+      REDYN_LABEL("kernels::min_time_step"), Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, double& x) { x = dt(i) < x ? dt(i) : x; },
       Kokkos::Min<double>(m));
   return m;

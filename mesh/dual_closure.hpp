@@ -33,7 +33,7 @@ void dual_closure(const DeviceMesh<Dim, ExecSpace>& mesh,
   const auto node_boundary_entries = mesh.node_boundary_entries;
   const auto boundary_normals = mesh.boundary_normals;
   Kokkos::parallel_for(
-      "mesh::dual_closure", Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
+      REDYN_LABEL("mesh::dual_closure"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
         double sum[Dim] = {};
         double magnitude = 0.0;
@@ -77,13 +77,13 @@ ClosureSummary summarize_dual_closure(const DeviceMesh<Dim, ExecSpace>& mesh,
   ClosureSummary s;
   const Kokkos::RangePolicy<ExecSpace> nodes(0, mesh.node_count);
   Kokkos::parallel_reduce(
-      "mesh::dual_closure::max", nodes,
+      REDYN_LABEL("mesh::dual_closure::max"), nodes,
       KOKKOS_LAMBDA(const Index i, double& m) { m = relative(i) > m ? relative(i) : m; },
       Kokkos::Max<double>(s.max_relative_defect));
   const double worst = s.max_relative_defect;
   Index worst_node = mesh.node_count;
   Kokkos::parallel_reduce(
-      "mesh::dual_closure::worst_node", nodes,
+      REDYN_LABEL("mesh::dual_closure::worst_node"), nodes,
       KOKKOS_LAMBDA(const Index i, Index& m) {
         if (relative(i) == worst && i < m) m = i;
       },
@@ -91,7 +91,7 @@ ClosureSummary summarize_dual_closure(const DeviceMesh<Dim, ExecSpace>& mesh,
   s.worst_node = worst_node < mesh.node_count ? worst_node : -1;
   Index open = 0;
   Kokkos::parallel_reduce(
-      "mesh::dual_closure::open_cells", nodes,
+      REDYN_LABEL("mesh::dual_closure::open_cells"), nodes,
       KOKKOS_LAMBDA(const Index i, Index& n) { n += relative(i) > open_tolerance ? 1 : 0; }, open);
   s.open_cells = open;
   return s;

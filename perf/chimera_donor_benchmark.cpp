@@ -72,7 +72,7 @@ int main(int argc, char* argv[]) {
     chimera::mark_holes_and_fringes(a.grids[1], m1, a.grids[0], m0.coordinates, a.settings);
     const auto receivers = receiver.receivers;
     Kokkos::parallel_for(
-        "bench::all_receivers", Kokkos::RangePolicy<Space>(0, m1.node_count),
+        REDYN_LABEL("bench::all_receivers"), Kokkos::RangePolicy<Space>(0, m1.node_count),
         KOKKOS_LAMBDA(const Index i) { receivers(i) = i; });
     receiver.receiver_count = m1.node_count;
     const double h = 1.0 / 80;

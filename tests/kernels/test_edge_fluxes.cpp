@@ -118,7 +118,7 @@ void require_kernel_matches_edge_by_edge(const std::string& source, const Flux& 
     const auto face_speeds = m.edge_face_speeds;
     const auto w = f.w;
     Kokkos::parallel_for(
-        "test::edge_by_edge", Kokkos::RangePolicy<Space>(0, m.edge_count),
+        REDYN_LABEL("test::edge_by_edge"), Kokkos::RangePolicy<Space>(0, m.edge_count),
         KOKKOS_LAMBDA(const Index e) {
           const Index i = edge_nodes(e, 0);
           const Index j = edge_nodes(e, 1);
@@ -174,9 +174,9 @@ TEST_CASE("simd_parallel_for and small_simd_parallel_for visit every index exact
       Kokkos::View<int*, Space::memory_space> visits("test::visits", n + 1);
       const auto visit = KOKKOS_LAMBDA(const Index i) { visits(i) += 1; };
       if (small) {
-        small_simd_parallel_for<Space>("test::small_simd_visits", n, visit);
+        small_simd_parallel_for<Space>(REDYN_LABEL("test::small_simd_visits"), n, visit);
       } else {
-        simd_parallel_for<Space>("test::simd_visits", n, visit);
+        simd_parallel_for<Space>(REDYN_LABEL("test::simd_visits"), n, visit);
       }
       const auto h = to_host(visits);
       for (Index i = 0; i < n; ++i) REQUIRE(h(i) == 1);

@@ -105,7 +105,7 @@ EdgeStateResult<Dim, ExecSpace> edge_states(const DeviceMesh<Dim, ExecSpace>& m,
   const auto left = r.left;
   const auto right = r.right;
   Kokkos::parallel_for(
-      "test::muscl_edge_states", Kokkos::RangePolicy<ExecSpace>(0, m.edge_count),
+      REDYN_LABEL("test::muscl_edge_states"), Kokkos::RangePolicy<ExecSpace>(0, m.edge_count),
       KOKKOS_LAMBDA(const Index e) {
         Primitive<Dim> wl, wr;
         states.template operator()<Dim>(w, e, edge_nodes(e, 0), edge_nodes(e, 1), wl, wr);

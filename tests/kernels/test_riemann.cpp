@@ -937,7 +937,8 @@ void check_device_matches_host(const Flux& flux) {
                                          Kokkos::create_mirror_view_and_copy(Memory(), normal),
                                          Kokkos::create_mirror_view_and_copy(Memory(), speed),
                                          Kokkos::View<Conservative<Dim>*, Memory>("result", count)};
-  Kokkos::parallel_for("test_riemann::evaluate_flux", Kokkos::RangePolicy<Space>(0, count), kernel);
+  Kokkos::parallel_for(REDYN_LABEL("test_riemann::evaluate_flux"),
+                       Kokkos::RangePolicy<Space>(0, count), kernel);
   Space().fence();
   const auto device = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kernel.result);
   std::vector<Conservative<Dim>> host(count);

@@ -1,0 +1,103 @@
+// No allocation inside the time loop: after a first step (which allocates the lazily sized
+// work arrays), further steps of every kind allocate nothing through operator new, counted by
+// a replacement of the global allocation functions in this test executable. Covers SSP-RK3
+// steps on a moving grid (second order, limiter), steady multistage and implicit steps, and
+// dual-time inner iterations.
+#include "dynamics/flow_solver.hpp"
+#include "kernels/riemann/roe.hpp"
+#include "mesh/generators/generator_spec.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+// GCC pairs the calls to the replaced operators below with the standard ones and warns that
+// free() does not match new; here both sides are these replacements (malloc and free).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size > 0 ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace redyn;
+
+namespace {
+
+using Space = Kokkos::DefaultExecutionSpace;
+using Solver = dynamics::FlowSolver<2, Space, kernels::RoeFlux>;
+
+dynamics::FlowCase airfoil_case() {
+  dynamics::FlowCase c;
+  c.source = "test";
+  c.freestream.mach = 0.5;
+  c.freestream.alpha_deg = 2.0;
+  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
+  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
+  c.loads.patches = {"wall"};
+  c.numerics.order = 2;
+  return c;
+}
+
+/// Allocations made by `work` (after it ran once unobserved).
+template <class Work>
+long allocations_of(const Work& work) {
+  work();
+  const long before = allocations.load();
+  for (int k = 0; k < 3; ++k) work();
+  return allocations.load() - before;
+}
+
+}  // namespace
+
+TEST_CASE("time steps of every kind allocate nothing after the first", "[unit]") {
+  const std::string spec = "naca(level=coarse,surface_cells=48,normal_cells=12,quad_layers=3)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+
+  SECTION("SSP-RK3 on a pitching grid, second order with the Venkatakrishnan limiter") {
+    Solver solver(airfoil_case(), zone, kernels::RoeFlux{});
+    solver.enable_grid_motion();
+    double angle = 0.0;
+    const long n = allocations_of([&] {
+      angle += 0.01;
+      dynamics::RigidTransform t;
+      t.rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      t.angular_velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
+      dynamics::StageHooks hooks;
+      hooks.before_stage = [&](int) { solver.move_grid(t); };
+      solver.step_time_accurate(0.8, 0.0, 0.0, hooks);
+      (void)solver.loads();
+    });
+    CHECK(n == 0);
+  }
+  SECTION("steady multistage and implicit steps") {
+    Solver solver(airfoil_case(), zone, kernels::RoeFlux{});
+    CHECK(allocations_of([&] { solver.step_local(1.0); }) == 0);
+    CHECK(allocations_of([&] { solver.step_implicit(20.0); }) == 0);
+  }
+  SECTION("dual-time inner iterations") {
+    dynamics::FlowCase c = airfoil_case();
+    c.numerics.order = 1;
+    Solver solver(c, zone, kernels::RoeFlux{});
+    const long n = allocations_of([&] {
+      solver.begin_dual_step(0.1);
+      for (int k = 0; k < 3; ++k) solver.inner_iteration(20.0);
+    });
+    CHECK(n == 0);
+  }
+}
