@@ -20,6 +20,7 @@
 
 #include "chimera/overset_grid.hpp"
 #include "chimera/overset_settings.hpp"
+#include "kernels/kokkos_compat.hpp"
 
 namespace redyn::chimera {
 
@@ -36,8 +37,8 @@ void donor_search_pass(const OversetGrid<Dim, ExecSpace>& r, const CoordinateVie
   const bool fringe_donors = settings.allow_fringe_donors;
   const auto counts = r.counts;
   Kokkos::parallel_for(
-      bins_pass ? "chimera::donor_bin_search" : "chimera::donor_walk", Policy(0, r.receiver_count),
-      KOKKOS_LAMBDA(const Index t) {
+      bins_pass ? REDYN_LABEL("chimera::donor_bin_search") : REDYN_LABEL("chimera::donor_walk"),
+      Policy(0, r.receiver_count), KOKKOS_LAMBDA(const Index t) {
         if (bins_pass && r.donor_kind(t) != pending_donor) {
           return;
         }

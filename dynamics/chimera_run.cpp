@@ -189,9 +189,9 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
   };
   // L2 over the nodes of all grids.
   const auto residual_norms = [&] {
-    std::vector<double> total(Dim + 2, 0.0);
+    EquationNorms total(Dim + 2);
     for (std::size_t g = 0; g < grids; ++g) {
-      const std::vector<double> r = flow.grid(g).residual_norms();
+      const EquationNorms r = flow.grid(g).residual_norms();
       const double n = static_cast<double>(flow.grid(g).node_count());
       for (int k = 0; k < Dim + 2; ++k) total[k] += n * r[k] * r[k];
     }
@@ -336,7 +336,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         for (int k = 0; k < c.time.inner_iterations; ++k) {
           if (body && !prescribed && k > 0) move_grids(body->transform());
           kernels::Wrench w;
-          std::vector<double> total(Dim + 2, 0.0);
+          EquationNorms total(Dim + 2);
           std::vector<InnerReport> parts;
           residual_timed([&] {
             for (std::size_t g = 0; g < grids; ++g) {
@@ -390,7 +390,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       record.time = time_now();
       record.dt = report.dt;
       record.cfl = cfl;
-      record.residual = report.residual;
+      record.residual = report.residual.to_vector();
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
       record.dual_time = dual;

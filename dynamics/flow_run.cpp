@@ -212,7 +212,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       record.time = solver.time();
       record.dt = report.dt;
       record.cfl = cfl;
-      record.residual = report.residual;
+      record.residual = report.residual.to_vector();
       if (!report.residual.empty()) {
         ser_previous = report.residual[0];
         if (!(ser_reference > 0.0)) ser_reference = ser_previous;

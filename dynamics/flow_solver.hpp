@@ -5,6 +5,7 @@
 ///        stopping rules is in flow_run.hpp; this is what one step needs.
 
 #include "dynamics/end_time.hpp"
+#include "dynamics/equation_norms.hpp"
 #include "dynamics/flow_case.hpp"
 #include "dynamics/initial_solution.hpp"
 #include "dynamics/rigid_transform.hpp"
@@ -42,8 +43,8 @@ class DivergenceError : public std::runtime_error {
 
 /// \brief Result of one time step.
 struct StepReport {
-  double dt = 0.0;               ///< global step (time-accurate), smallest local one (steady)
-  std::vector<double> residual;  ///< L2 over nodes of R/V per equation
+  double dt = 0.0;         ///< global step (time-accurate), smallest local one (steady)
+  EquationNorms residual;  ///< L2 over nodes of R/V per equation
   kernels::Wrench loads;
   Index first_order_edges = 0;  ///< edges the positivity safeguard set to first order (last stage)
   Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
@@ -65,8 +66,8 @@ struct StageHooks {
 
 /// \brief Result of one inner (pseudo-time) iteration of dual time stepping.
 struct InnerReport {
-  std::vector<double> residual;  ///< L2 over nodes of R*/V, R* = R + V dU/dt (BDF)
-  kernels::Wrench loads;         ///< on the iterate before the update (its grid)
+  EquationNorms residual;  ///< L2 over nodes of R*/V, R* = R + V dU/dt (BDF)
+  kernels::Wrench loads;   ///< on the iterate before the update (its grid)
   Index relaxed_nodes = 0;
 };
 
@@ -399,7 +400,7 @@ class FlowSolver {
       for (int l = i + 1; l < k; ++l) t -= h(i, l) * y[l];
       y[i] = h(i, i) != 0.0 ? t / h(i, i) : 0.0;
     }
-    Kokkos::deep_copy(m_implicit.correction, 0.0);
+    set_zero(m_implicit.correction);
     for (int j = 0; j < k; ++j) axpy(m_implicit.correction, y[j], m_krylov_z[j]);
     report.linear_iterations = k;
     report.linear_drop = std::abs(g[k]) / beta;
@@ -554,7 +555,7 @@ class FlowSolver {
   }
 
   /// \brief L2 norm over nodes of R_i / V_i for each equation (deterministic).
-  std::vector<double> residual_norms() const {
+  EquationNorms residual_norms() const {
     const auto r = m_work.residual;
     const auto v = m_mesh.dual_volumes;
     const auto sums = m_node_sum(
@@ -565,7 +566,7 @@ class FlowSolver {
             out[k] += x * x;
           }
         });
-    std::vector<double> norms(nvar);
+    EquationNorms norms(nvar);
     for (int k = 0; k < nvar; ++k) norms[k] = std::sqrt(sums[k] / m_mesh.node_count);
     return norms;
   }
@@ -742,6 +743,15 @@ class FlowSolver {
           for (int v = 0; v < nvar; ++v) out[0] += a(i, v) * b(i, v);
         })[0];
   }
+  /// \brief y <- 0 (a labelled kernel: Kokkos::deep_copy of a scalar builds its label string,
+  ///        an allocation per call).
+  void set_zero(const StateView& y) const {
+    Kokkos::parallel_for(
+        REDYN_LABEL("flow::krylov_zero"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (int v = 0; v < nvar; ++v) y(i, v) = 0.0;
+        });
+  }
   /// \brief y <- y + a x.
   void axpy(const StateView& y, double a, const StateView& x) const {
     Kokkos::parallel_for(
@@ -771,7 +781,7 @@ class FlowSolver {
     const auto volumes = m_mesh.dual_volumes;
     const auto dt = m_work.time_step;
     if (!(z_norm > 0.0)) {
-      Kokkos::deep_copy(w, 0.0);
+      set_zero(w);
       return;
     }
     const double eps = 1e-7 * (1.0 + u_norm) / z_norm;

@@ -151,8 +151,8 @@ void move_grid(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           }
         });
   }
-  const auto faces = [&m](const char* label, Index count, const auto& n0_view, const auto& m0_view,
-                          const auto& n_view, const auto& speed_view) {
+  const auto faces = [&m](const std::string& label, Index count, const auto& n0_view,
+                          const auto& m0_view, const auto& n_view, const auto& speed_view) {
     Kokkos::parallel_for(
         label, Kokkos::RangePolicy<ExecSpace>(0, count), KOKKOS_LAMBDA(const Index e) {
           double n0[Dim], n[Dim];
@@ -167,9 +167,9 @@ void move_grid(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           speed_view(e) = detail::rigid_face_speed<Dim>(m, n0, n, m0);
         });
   };
-  faces("kernels::move_grid::edges", mesh.edge_count, g.edge_normals, g.edge_moments,
+  faces(REDYN_LABEL("kernels::move_grid::edges"), mesh.edge_count, g.edge_normals, g.edge_moments,
         mesh.edge_normals, mesh.edge_face_speeds);
-  faces("kernels::move_grid::boundary", mesh.boundary_entry_count, g.boundary_normals,
+  faces(REDYN_LABEL("kernels::move_grid::boundary"), mesh.boundary_entry_count, g.boundary_normals,
         g.boundary_moments, mesh.boundary_normals, mesh.boundary_face_speeds);
   {
     const auto b0 = g.gradient_inverse_matrices;

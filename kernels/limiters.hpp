@@ -239,10 +239,10 @@ Settings<Dim> settings(const Limiter<Dim, ExecSpace>& limiter, const PrimitiveVi
 
 /// \brief The kernel label of a limiter's per-node pass.
 template <int Dim>
-const char* label(const Settings<Dim>& s) {
-  return s.wang ? "kernels::limiter_venkatakrishnan_wang"
-                : (s.venkatakrishnan ? "kernels::limiter_venkatakrishnan"
-                                     : "kernels::limiter_barth_jespersen");
+const std::string& label(const Settings<Dim>& s) {
+  return s.wang ? REDYN_LABEL("kernels::limiter_venkatakrishnan_wang")
+                : (s.venkatakrishnan ? REDYN_LABEL("kernels::limiter_venkatakrishnan")
+                                     : REDYN_LABEL("kernels::limiter_barth_jespersen"));
 }
 
 /// \brief phi of node i (not None) from its value wi, the bounds w_max, w_min over its
@@ -390,9 +390,9 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
   const auto node_edge_offsets = mesh.node_edge_offsets;
   const auto node_edges = mesh.node_edges;
   Kokkos::parallel_for(
-      settings.wang              ? "kernels::gradients_limiter_venkatakrishnan_wang"
-      : settings.venkatakrishnan ? "kernels::gradients_limiter_venkatakrishnan"
-                                 : "kernels::gradients_limiter_barth_jespersen",
+      settings.wang              ? REDYN_LABEL("kernels::gradients_limiter_venkatakrishnan_wang")
+      : settings.venkatakrishnan ? REDYN_LABEL("kernels::gradients_limiter_venkatakrishnan")
+                                 : REDYN_LABEL("kernels::gradients_limiter_barth_jespersen"),
       Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
         // r[k][v]: the primitives innermost, so that the loops over them use contiguous lanes.
         double wi[nvar], w_max[nvar], w_min[nvar], r[Dim][nvar] = {}, g[nvar][Dim], out[nvar];
