@@ -21,6 +21,7 @@
 #include "chimera/overset_grid.hpp"
 #include "chimera/overset_settings.hpp"
 #include "kernels/kokkos_compat.hpp"
+#include "kernels/small_kernels.hpp"
 
 namespace redyn::chimera {
 
@@ -163,7 +164,7 @@ std::array<Index, 3> search_donors(OversetGrid<Dim, ExecSpace>& receiver, const 
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const OversetGrid<Dim, ExecSpace> r = receiver;
   const auto counts = r.counts;
-  Kokkos::deep_copy(counts, Index(0));
+  kernels::fill_view<ExecSpace>(REDYN_LABEL("chimera::donor_counts_zero"), counts, Index(0));
   if (r.receiver_count == 0) {
     receiver.orphan_count = 0;
     return {0, 0, 0};

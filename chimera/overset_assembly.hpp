@@ -81,7 +81,7 @@ std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace
     if (!a.status_fixed[g]) {
       const auto status = grid.status;
       const auto counts = grid.counts;
-      Kokkos::deep_copy(counts, Index(0));
+      kernels::fill_view<ExecSpace>(REDYN_LABEL("chimera::status_counts_zero"), counts, Index(0));
       Kokkos::parallel_for(
           REDYN_LABEL("chimera::status_counts"), Kokkos::RangePolicy<ExecSpace>(0, grid.node_count),
           KOKKOS_LAMBDA(const Index i) { Kokkos::atomic_add(&counts(status(i)), Index(1)); });

@@ -10,6 +10,7 @@
 
 #include "chimera/chimera.hpp"
 #include "dynamics/flow_solver.hpp"
+#include "kernels/small_kernels.hpp"
 
 #include <fmt/format.h>
 
@@ -192,7 +193,9 @@ class ChimeraFlow {
   /// \brief Load weights from the current overlaps of the shared walls: 1, less half the
   ///        covered fraction of each wall entry.
   void share_wall_loads() {
-    for (auto& weight : m_load_weights) Kokkos::deep_copy(weight, 1.0);
+    for (auto& weight : m_load_weights) {
+      kernels::fill_view<ExecSpace>(REDYN_LABEL("chimera::load_weight_one"), weight, 1.0);
+    }
     for (const auto& w : m_shared_walls) {
       chimera::subtract_shared_wall_shares(w, m_load_weights[0], m_load_weights[1]);
     }
@@ -331,7 +334,9 @@ class ChimeraFlow {
   ///        couplings since reset_defects() of |defect| (mass, momentum..., energy).
   ///        The interfaces' coverage is measured here, once per overlap update that a report
   ///        reads (a reduction and a host copy each).
-  chimera::ChimeraStepReport report() {
+  ///        A reference to a member, rewritten in place by the next call: the time loop
+  ///        reads it without a copy (no allocation after the first step).
+  const chimera::ChimeraStepReport& report() {
     for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
       if (m_coverage_current[i]) continue;
       const chimera::InterfaceReport c = chimera::interface_coverage(m_interfaces[i]);
@@ -342,10 +347,9 @@ class ChimeraFlow {
       r.unpartnered_b = c.unpartnered_b;
       m_coverage_current[i] = true;
     }
-    chimera::ChimeraStepReport r;
-    r.interfaces = m_interface_reports;
-    r.overset_grids = m_overset_reports;
-    return r;
+    m_step_report.interfaces = m_interface_reports;
+    m_step_report.overset_grids = m_overset_reports;
+    return m_step_report;
   }
   /// \brief The overset grids' part of report() (no interface coverage measured).
   const std::vector<chimera::OversetGridReport>& overset_reports() const {
@@ -464,6 +468,7 @@ class ChimeraFlow {
   std::vector<chimera::InterfaceReport> m_interface_reports;
   std::vector<bool> m_coverage_current;  ///< coverage of m_interface_reports[i] measured
   std::vector<chimera::OversetGridReport> m_overset_reports;
+  chimera::ChimeraStepReport m_step_report;  ///< what report() returns
   std::array<double, 5> m_defect_sum{};
   bool m_measure = true;
 };

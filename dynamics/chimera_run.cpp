@@ -406,7 +406,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       // The interfaces' coverage (a reduction and a host copy each) only for the steps whose
       // record is passed on: nothing else reads it.
       if (recorded) {
-        const chimera::ChimeraStepReport chimera_report = flow.report();
+        const chimera::ChimeraStepReport& chimera_report = flow.report();
         for (const auto& i : chimera_report.interfaces) {
           record.unpartnered += i.unpartnered_a + i.unpartnered_b;
           record.coverage_min = std::min({record.coverage_min, i.coverage_a, i.coverage_b});

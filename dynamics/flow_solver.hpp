@@ -187,7 +187,7 @@ class FlowSolver {
   // start_step(), then per stage evaluate_residual() and update_stage(), then end_step().
 
   /// \brief Keeps the state at the start of the step (the RK base, and what holes go back to).
-  void start_step() { Kokkos::deep_copy(m_work.stage_start, m_work.conservative); }
+  void start_step() { copy_state(m_work.stage_start, m_work.conservative); }
 
   /// \brief Smallest local time step of the last residual evaluation.
   double smallest_time_step() const { return kernels::min_time_step(m_work, m_mesh.node_count); }
@@ -253,7 +253,7 @@ class FlowSolver {
   ///        stage (body and flow advance with the same stages).
   StepReport step_time_accurate(double cfl, double end_time, double fixed_dt = 0.0,
                                 const StageHooks& hooks = {}) {
-    Kokkos::deep_copy(m_work.stage_start, m_work.conservative);
+    copy_state(m_work.stage_start, m_work.conservative);
     if (hooks.before_stage) hooks.before_stage(0);
     evaluate_residual(cfl);
     double dt = fixed_dt > 0.0 ? fixed_dt : kernels::min_time_step(m_work, m_mesh.node_count);
@@ -286,7 +286,7 @@ class FlowSolver {
   /// \brief One multistage step with local time steps (steady state). Coefficients for
   ///        second-order upwind schemes from Blazek (2015), table 6.1: (0.1481, 0.4, 1.0).
   StepReport step_local(double cfl) {
-    Kokkos::deep_copy(m_work.stage_start, m_work.conservative);
+    copy_state(m_work.stage_start, m_work.conservative);
     evaluate_residual(cfl);
     StepReport report;
     report.residual = residual_norms();
@@ -347,7 +347,7 @@ class FlowSolver {
       m_krylov_y.assign(m, 0.0);
     }
     prepare_implicit_blocks(false, true);
-    Kokkos::deep_copy(m_krylov_r0, m_work.residual);
+    copy_state(m_krylov_r0, m_work.residual);
     const double beta = std::sqrt(dot(m_krylov_r0, m_krylov_r0));
     report.linear_iterations = 0;
     report.linear_drop = 1.0;
@@ -369,7 +369,7 @@ class FlowSolver {
       // z_j = P^-1 v_j: the sweeps solve P dU = -r for the residual r, so r = -v_j.
       scale_into(m_krylov_z[j], m_krylov_v[j], -1.0);
       kernels::implicit_solve(m_mesh, m_work, m_implicit, m_krylov_z[j], m_flux, m_gas);
-      Kokkos::deep_copy(m_krylov_z[j], m_implicit.correction);
+      copy_state(m_krylov_z[j], m_implicit.correction);
       apply_newton_operator(m_krylov_z[j], m_krylov_v[j + 1], u_norm);
       for (int i = 0; i <= j; ++i) {
         h(i, j) = dot(m_krylov_v[j + 1], m_krylov_v[i]);
@@ -411,7 +411,7 @@ class FlowSolver {
   ///        the local steps. A driver may change the residual and the steps (Chimera
   ///        interfaces) before implicit_update().
   StepReport implicit_residual(double cfl) {
-    Kokkos::deep_copy(m_work.stage_start, m_work.conservative);
+    copy_state(m_work.stage_start, m_work.conservative);
     evaluate_residual(cfl);
     StepReport report;
     report.residual = residual_norms();
@@ -472,8 +472,8 @@ class FlowSolver {
       m_u_n = decltype(m_u_n)("flow::u_n", m_mesh.node_count);
       m_u_nm1 = decltype(m_u_nm1)("flow::u_nm1", m_mesh.node_count);
     }
-    if (m_dual_steps > 0) Kokkos::deep_copy(m_u_nm1, m_u_n);
-    Kokkos::deep_copy(m_u_n, m_work.conservative);
+    if (m_dual_steps > 0) copy_state(m_u_nm1, m_u_n);
+    copy_state(m_u_n, m_work.conservative);
     m_dual_dt = dt;
     m_inner_count = 0;
     if (m_dual_steps == 0) {
@@ -492,7 +492,7 @@ class FlowSolver {
               for (int k = 0; k < nvar; ++k) u(i, k) = un(i, k) + r * (un(i, k) - unm1(i, k));
             });
         if (kernels::first_invalid_node(m_work, m_mesh.node_count, m_gas) >= 0) {
-          Kokkos::deep_copy(m_work.conservative, m_u_n);
+          copy_state(m_work.conservative, m_u_n);
         }
         kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
       }
@@ -513,7 +513,7 @@ class FlowSolver {
   ///        loads of the iterate and the local pseudo-time steps. A driver may change R* and
   ///        the steps (Chimera interfaces) before inner_update().
   InnerReport inner_residual(double inner_cfl) {
-    Kokkos::deep_copy(m_work.stage_start, m_work.conservative);
+    copy_state(m_work.stage_start, m_work.conservative);
     evaluate_residual(inner_cfl);
     InnerReport report;
     report.loads = loads();
@@ -640,7 +640,7 @@ class FlowSolver {
 
   /// \brief Puts back the state of the start of the last step (the last physical one).
   void restore_last_good_state() {
-    Kokkos::deep_copy(m_work.conservative, m_work.stage_start);
+    copy_state(m_work.conservative, m_work.stage_start);
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
   }
 
@@ -743,6 +743,15 @@ class FlowSolver {
           for (int v = 0; v < nvar; ++v) out[0] += a(i, v) * b(i, v);
         })[0];
   }
+  /// \brief y <- x (a labelled kernel: Kokkos::deep_copy of large host Views launches a kernel
+  ///        whose label it builds, an allocation per call).
+  void copy_state(const StateView& y, const StateView& x) const {
+    Kokkos::parallel_for(
+        REDYN_LABEL("flow::copy_state"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
+        KOKKOS_LAMBDA(const Index i) {
+          for (int v = 0; v < nvar; ++v) y(i, v) = x(i, v);
+        });
+  }
   /// \brief y <- 0 (a labelled kernel: Kokkos::deep_copy of a scalar builds its label string,
   ///        an allocation per call).
   void set_zero(const StateView& y) const {
@@ -797,14 +806,14 @@ class FlowSolver {
           const double d = volumes(i) / dt(i);
           for (int v = 0; v < nvar; ++v) w(i, v) = d * z(i, v) + (r(i, v) - r0(i, v)) / eps;
         });
-    Kokkos::deep_copy(m_work.conservative, m_work.stage_start);
+    copy_state(m_work.conservative, m_work.stage_start);
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
   }
 
   /// \brief The end of a Newton-Krylov step: the residual of the step's state back in the
   ///        workspace, the relaxed update (when `update`), check, primitives, loads.
   void finish_newton_krylov(StepReport& report, bool update) {
-    Kokkos::deep_copy(m_work.residual, m_krylov_r0);
+    copy_state(m_work.residual, m_krylov_r0);
     if (update) {
       const kernels::CorrectionReport correction =
           kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);

@@ -2,10 +2,15 @@
 // work arrays), further steps of every kind allocate nothing through operator new, counted by
 // a replacement of the global allocation functions in this test executable. Covers SSP-RK3
 // steps on a moving grid (second order, limiter), steady multistage and implicit steps, and
-// dual-time inner iterations.
+// dual-time inner iterations, and the Chimera layer of a turning grid (eq. (1) and the
+// conservative interface on a sliding circle, classical overlap with its donor search: geometry
+// update, fluxes, coupling, report).
+#include "apps/case_config.hpp"
+#include "dynamics/chimera_flow.hpp"
 #include "dynamics/flow_solver.hpp"
 #include "kernels/riemann/roe.hpp"
 #include "mesh/generators/generator_spec.hpp"
+#include "mesh/load_mesh.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -14,6 +19,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <string>
+#include <utility>
+#include <vector>
 
 // GCC pairs the calls to the replaced operators below with the standard ones and warns that
 // free() does not match new; here both sides are these replacements (malloc and free).
@@ -65,7 +73,8 @@ long allocations_of(const Work& work) {
 }  // namespace
 
 TEST_CASE("time steps of every kind allocate nothing after the first", "[unit]") {
-  const std::string spec = "naca(level=coarse,surface_cells=48,normal_cells=12,quad_layers=3)";
+  // Above 2560 nodes, so that a Kokkos::deep_copy of the state (80 KB) would launch a kernel.
+  const std::string spec = "naca(level=coarse,surface_cells=96,normal_cells=32,quad_layers=3)";
   const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
   const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
 
@@ -98,6 +107,57 @@ TEST_CASE("time steps of every kind allocate nothing after the first", "[unit]")
       solver.begin_dual_step(0.1);
       for (int k = 0; k < 3; ++k) solver.inner_iteration(20.0);
     });
+    CHECK(n == 0);
+  }
+}
+
+TEST_CASE("a Chimera step on turning grids allocates nothing after the first", "[unit]") {
+  // The cases' inner grid (grid 0) turns about (centre, centre).
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"vortex_chimera_rotating_extrapolation", 5.0},
+      {"vortex_chimera_rotating_conservative", 5.0},
+      {"rotating_freestream_classical", 0.0}};
+  for (const auto& [name, centre] : cases) {
+    const dynamics::FlowCase c =
+        apps::parse_case_file(std::string(REDYN_SOURCE_DIR) + "/cases/" + name + ".yaml");
+    std::vector<mesh::PreparedZone> zones;
+    for (const auto& grid : c.grids) {
+      mesh::Mesh m = mesh::load_mesh(grid.mesh);
+      zones.push_back(mesh::prepare_zone(std::move(m.zones[0]), m.source));
+    }
+    dynamics::ChimeraFlow<2, Space, kernels::RoeFlux> flow(c, zones, kernels::RoeFlux{});
+    flow.grid(0).enable_grid_motion();
+    constexpr double coefficients[3][3] = {
+        {0.0, 1.0, 1.0}, {0.75, 0.25, 0.25}, {1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0}};
+    double angle = 0.0;
+    const long n = allocations_of([&] {
+      flow.reset_defects();
+      flow.measure_conservation(true);
+      for (std::size_t g = 0; g < 2; ++g) flow.grid(g).start_step();
+      for (int s = 0; s < 3; ++s) {
+        angle += 0.002;
+        dynamics::RigidTransform t;
+        t.rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        t.translation = t.mesh_reference = Eigen::Vector3d(centre, centre, 0.0);
+        t.angular_velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
+        flow.grid(0).move_grid(t);
+        flow.update_geometry();
+        chimera::RigidFaceMotion m;
+        m.omega[2] = 0.1;
+        m.centre[0] = m.centre[1] = centre;
+        for (std::size_t i = 0; i < flow.interface_count(); ++i) flow.set_interface_motion(i, m);
+        for (std::size_t g = 0; g < 2; ++g) flow.grid(g).evaluate_residual(0.8, s == 0);
+        flow.add_interface_fluxes();
+        for (std::size_t g = 0; g < 2; ++g) {
+          flow.grid(g).update_stage(coefficients[s][0], coefficients[s][1], coefficients[s][2],
+                                    1e-3);
+        }
+        flow.couple();
+      }
+      for (std::size_t g = 0; g < 2; ++g) (void)flow.grid(g).end_step(1e-3);
+      (void)flow.report();
+    });
+    INFO(name);
     CHECK(n == 0);
   }
 }
