@@ -220,6 +220,11 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
   int step = 0;
   const int stages = implicit ? 1 : 3;
   bool held = c.motion.hold;
+  // The grids' reports of one step, kept across steps (cleared, not reallocated).
+  std::vector<StepReport> parts;
+  std::vector<InnerReport> inner_parts;
+  parts.reserve(grids);
+  inner_parts.reserve(grids);
   try {
     while (step < c.time.max_steps) {
       ++step;
@@ -246,7 +251,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       }
       if (held || (!unsteady && implicit)) {
         const auto t0 = Clock::now();
-        std::vector<StepReport> parts;
+        parts.clear();
         residual_timed([&] {
           for (std::size_t g = 0; g < grids; ++g)
             parts.push_back(flow.grid(g).implicit_residual(cfl));
@@ -337,16 +342,16 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
           if (body && !prescribed && k > 0) move_grids(body->transform());
           kernels::Wrench w;
           EquationNorms total(Dim + 2);
-          std::vector<InnerReport> parts;
+          inner_parts.clear();
           residual_timed([&] {
             for (std::size_t g = 0; g < grids; ++g) {
-              parts.push_back(flow.grid(g).inner_residual(c.time.inner_cfl));
+              inner_parts.push_back(flow.grid(g).inner_residual(c.time.inner_cfl));
             }
           });
           merge_residuals();
           implicit_blocks(true);
           for (std::size_t g = 0; g < grids; ++g) {
-            InnerReport& inner = parts[g];
+            InnerReport& inner = inner_parts[g];
             inner.relaxed_nodes = flow.grid(g).solve_implicit().relaxed_nodes;
             report.relaxed_nodes += inner.relaxed_nodes;
             const double n = static_cast<double>(flow.grid(g).node_count());

@@ -119,6 +119,11 @@ class FlowSolver {
     m_moment_point = flow_case.loads.moment_point;
     m_states.positivity_safeguard = flow_case.numerics.positivity_safeguard;
     build_patch_conditions();
+    if (node_limiter_constant()) {
+      // phi = 1 at every node, set once: no limiter or van Albada's edge limiter.
+      kernels::compute_limiters(m_limiter, m_mesh, m_work.primitive, m_work.gradients,
+                                m_work.limiter);
+    }
     m_implicit = kernels::make_implicit_smoother(
         m_mesh, mesh::colour_nodes(m_mesh.node_count, zone.metrics.edges), m_patches,
         implicit_options(flow_case));
@@ -145,6 +150,12 @@ class FlowSolver {
 
   /// \brief Keeps the current limiter values from now on (true) or recomputes them (false).
   void freeze_limiter(bool frozen) { m_limiter_frozen = frozen; }
+  /// \brief The node limiter values are 1 throughout (limiter none, or van Albada's limiting
+  ///        per edge): set at construction, not recomputed per residual.
+  bool node_limiter_constant() const {
+    return m_limiter.type == kernels::LimiterType::None ||
+           m_limiter.type == kernels::LimiterType::VanAlbada;
+  }
 
   /// \brief Evaluates R(U) into the workspace, and the local time steps unless told to keep
   ///        the previous ones.
@@ -152,7 +163,7 @@ class FlowSolver {
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     m_gradients_current = m_second_order;
     if (m_second_order) {
-      if (m_limiter_frozen) {
+      if (m_limiter_frozen || node_limiter_constant()) {
         kernels::compute_gradients(m_gradient, m_mesh, m_work.primitive, m_work.gradients);
       } else {
         kernels::compute_gradients_and_limiters(m_gradient, m_limiter, m_mesh, m_work.primitive,
