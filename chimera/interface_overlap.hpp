@@ -84,9 +84,10 @@ KOKKOS_INLINE_FUNCTION PieceQuery<Dim> piece_query(const SideA& a, Index p) {
 /// The rejections are tried cheapest first (bounding boxes before q's normal); each is the
 /// same test on the same values as before, so the order does not change which pairs count.
 template <int Dim, class SideA, class SideB>
-KOKKOS_INLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, const SideA& a,
-                                               const SideB& b, Index q, const OverlapSettings& s,
-                                               Point<Dim>& centroid) {
+KOKKOS_FORCEINLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, const SideA& a,
+                                                    const SideB& b, Index q,
+                                                    const OverlapSettings& s,
+                                                    Point<Dim>& centroid) {
   const Index p = pq.p;
   const double lp = pq.lp;
   const double lq = b.piece_area(q);
