@@ -9,9 +9,13 @@ target_compile_options(redyn_compiler_options INTERFACE
 # selects between quotients vectorise (ReDyn neither reads errno nor traps floating-point
 # exceptions); -ffp-contract=off keeps every product and sum separately rounded, so that the
 # results are the same bits with and without FMA instructions (-march=native) and in vector and
-# scalar code.
+# scalar code. GCC scalarises local structs (the edge states) only up to a size limit that the
+# 3-D MUSCL states (two 5-variable primitives, 80 bytes) exceed: the aggregate copies left
+# behind stopped the vectoriser in four 3-D edge-flux instantiations; a larger limit removes
+# them (register allocation only, the same bits).
 target_compile_options(redyn_compiler_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd -fno-math-errno -fno-trapping-math -ffp-contract=off>
+  $<$<CXX_COMPILER_ID:GNU>:--param=sra-max-scalarization-size-Ospeed=256>
   $<$<AND:$<BOOL:${REDYN_NATIVE_ARCH}>,$<CXX_COMPILER_ID:GNU,Clang>>:-march=native>)
 add_library(redyn::compiler_options ALIAS redyn_compiler_options)
 
