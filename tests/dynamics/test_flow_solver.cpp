@@ -1,6 +1,7 @@
 // The flow solver on uniform flow: freestream preservation to round-off on 2-D and 3-D mixed
 // meshes with every flux scheme and order, and bitwise-identical states on every backend.
 #include "dynamics/flow_solver.hpp"
+#include "flow_test_support.hpp"
 #include "kernels/execution_spaces.hpp"
 #include "kernels/riemann/ausm_plus_up.hpp"
 #include "kernels/riemann/hllc.hpp"
@@ -166,14 +167,7 @@ TEMPLATE_LIST_TEST_CASE(
   const std::string spec =
       "naca(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4,farfield_radius=15)";
   const mesh::PreparedZone zone = prepared(spec);
-  dynamics::FlowCase c;
-  c.source = "test";
-  c.freestream.mach = 0.8;
-  c.freestream.alpha_deg = 1.25;
-  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
-  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
-  c.loads.patches = {"wall"};
-  c.numerics.order = 2;
+  dynamics::FlowCase c = dynamics::test::airfoil_flow_case(0.8, 1.25);
   c.numerics.limiter = dynamics::NumericsSettings::Limiter::VanAlbada;
   c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
   c.time.implicit_sweeps = 2;

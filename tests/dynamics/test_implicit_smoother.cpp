@@ -9,6 +9,7 @@
 // dF_ji/dU_j) and the matrix-free products give the same sweeps' correction.
 #include "dynamics/flow_run.hpp"
 #include "dynamics/flow_solver.hpp"
+#include "flow_test_support.hpp"
 #include "kernels/implicit_smoother.hpp"
 #include "kernels/riemann/flux_scheme.hpp"
 #include "mesh/generators/generator_spec.hpp"
@@ -351,14 +352,7 @@ TEST_CASE("second-order Newton-Krylov steps converge 8 orders to one steady stat
       "naca(level=coarse,surface_cells=64,normal_cells=20,quad_layers=6,farfield_radius=15)";
   const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
   const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
-  dynamics::FlowCase c;
-  c.source = "test";
-  c.freestream.mach = 0.5;
-  c.freestream.alpha_deg = 2.0;
-  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
-  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
-  c.loads.patches = {"wall"};
-  c.numerics.order = 2;
+  dynamics::FlowCase c = dynamics::test::airfoil_flow_case(0.5, 2.0);
   c.numerics.limiter = dynamics::NumericsSettings::Limiter::None;
   c.numerics.first_order_steps = 20;
   c.time.mode = dynamics::TimeSettings::Mode::Steady;

@@ -8,6 +8,7 @@
 #include "apps/case_config.hpp"
 #include "dynamics/chimera_flow.hpp"
 #include "dynamics/flow_solver.hpp"
+#include "flow_test_support.hpp"
 #include "kernels/riemann/roe.hpp"
 #include "mesh/generators/generator_spec.hpp"
 #include "mesh/load_mesh.hpp"
@@ -49,18 +50,6 @@ namespace {
 using Space = Kokkos::DefaultExecutionSpace;
 using Solver = dynamics::FlowSolver<2, Space, kernels::RoeFlux>;
 
-dynamics::FlowCase airfoil_case() {
-  dynamics::FlowCase c;
-  c.source = "test";
-  c.freestream.mach = 0.5;
-  c.freestream.alpha_deg = 2.0;
-  c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
-  c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
-  c.loads.patches = {"wall"};
-  c.numerics.order = 2;
-  return c;
-}
-
 /// Allocations made by `work` (after it ran once unobserved).
 template <class Work>
 long allocations_of(const Work& work) {
@@ -79,7 +68,7 @@ TEST_CASE("time steps of every kind allocate nothing after the first", "[unit]")
   const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
 
   SECTION("SSP-RK3 on a pitching grid, second order with the Venkatakrishnan limiter") {
-    Solver solver(airfoil_case(), zone, kernels::RoeFlux{});
+    Solver solver(dynamics::test::airfoil_flow_case(0.5, 2.0), zone, kernels::RoeFlux{});
     solver.enable_grid_motion();
     double angle = 0.0;
     const long n = allocations_of([&] {
@@ -95,12 +84,12 @@ TEST_CASE("time steps of every kind allocate nothing after the first", "[unit]")
     CHECK(n == 0);
   }
   SECTION("steady multistage and implicit steps") {
-    Solver solver(airfoil_case(), zone, kernels::RoeFlux{});
+    Solver solver(dynamics::test::airfoil_flow_case(0.5, 2.0), zone, kernels::RoeFlux{});
     CHECK(allocations_of([&] { solver.step_local(1.0); }) == 0);
     CHECK(allocations_of([&] { solver.step_implicit(20.0); }) == 0);
   }
   SECTION("dual-time inner iterations") {
-    dynamics::FlowCase c = airfoil_case();
+    dynamics::FlowCase c = dynamics::test::airfoil_flow_case(0.5, 2.0);
     c.numerics.order = 1;
     Solver solver(c, zone, kernels::RoeFlux{});
     const long n = allocations_of([&] {
