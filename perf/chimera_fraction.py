@@ -52,8 +52,23 @@ def run(case, factor, tmp):
           f"{100 * c['fraction_of_residual']:5.2f}% of the residual time", flush=True)
 
 
-print(f"# {subprocess.run(['git', '-C', root, 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True).stdout.strip()}, "
-      f"{threads} thread(s), load {os.getloadavg()[0]:.2f}")
+def build_commit(build_dir):
+    """The commit of the source tree that `build_dir` was configured from (its CMakeCache.txt),
+    not of this script's checkout: the two differ when another checkout's build is measured."""
+    source = root
+    try:
+        with open(os.path.join(build_dir, "CMakeCache.txt")) as f:
+            for line in f:
+                if line.startswith("CMAKE_HOME_DIRECTORY:INTERNAL="):
+                    source = line.split("=", 1)[1].strip()
+    except OSError:
+        pass
+    commit = subprocess.run(["git", "-C", source, "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    return f"{commit} ({source})"
+
+
+print(f"# {build_commit(build)}, {threads} thread(s), load {os.getloadavg()[0]:.2f}")
 with tempfile.TemporaryDirectory() as tmp:
     for case in ("rotating_freestream_extrapolation", "rotating_freestream_conservative",
                  "rotating_freestream_classical"):
