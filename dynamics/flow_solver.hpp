@@ -16,6 +16,7 @@
 #include "kernels/implicit_smoother.hpp"
 #include "kernels/limiters.hpp"
 #include "kernels/reconstruction.hpp"
+#include "kernels/small_kernels.hpp"
 #include "kernels/time_integration.hpp"
 #include "kernels/wall_loads.hpp"
 #include "mesh/node_colouring.hpp"
@@ -411,7 +412,7 @@ class FlowSolver {
       for (int l = i + 1; l < k; ++l) t -= h(i, l) * y[l];
       y[i] = h(i, i) != 0.0 ? t / h(i, i) : 0.0;
     }
-    set_zero(m_implicit.correction);
+    kernels::fill_view<ExecSpace>(REDYN_LABEL("flow::krylov_zero"), m_implicit.correction, 0.0);
     for (int j = 0; j < k; ++j) axpy(m_implicit.correction, y[j], m_krylov_z[j]);
     report.linear_iterations = k;
     report.linear_drop = std::abs(g[k]) / beta;
@@ -763,15 +764,6 @@ class FlowSolver {
           for (int v = 0; v < nvar; ++v) y(i, v) = x(i, v);
         });
   }
-  /// \brief y <- 0 (a labelled kernel: Kokkos::deep_copy of a scalar builds its label string,
-  ///        an allocation per call).
-  void set_zero(const StateView& y) const {
-    Kokkos::parallel_for(
-        REDYN_LABEL("flow::krylov_zero"), Kokkos::RangePolicy<ExecSpace>(0, m_mesh.node_count),
-        KOKKOS_LAMBDA(const Index i) {
-          for (int v = 0; v < nvar; ++v) y(i, v) = 0.0;
-        });
-  }
   /// \brief y <- y + a x.
   void axpy(const StateView& y, double a, const StateView& x) const {
     Kokkos::parallel_for(
@@ -801,7 +793,7 @@ class FlowSolver {
     const auto volumes = m_mesh.dual_volumes;
     const auto dt = m_work.time_step;
     if (!(z_norm > 0.0)) {
-      set_zero(w);
+      kernels::fill_view<ExecSpace>(REDYN_LABEL("flow::krylov_zero"), w, 0.0);
       return;
     }
     const double eps = 1e-7 * (1.0 + u_norm) / z_norm;

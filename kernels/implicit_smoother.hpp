@@ -26,6 +26,7 @@
 #include "kernels/boundary_flux.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/flow_workspace.hpp"
+#include "kernels/small_kernels.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/node_colouring.hpp"
 
@@ -431,12 +432,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   constexpr double relative_step = 1e-7;
   const auto slot_jacobian = s.slot_jacobian;
   const auto twin_slot = s.twin_slot;
-  // Not Kokkos::deep_copy(du, 0.0): it builds its label string, an allocation per call.
-  Kokkos::parallel_for(
-      REDYN_LABEL("kernels::implicit_zero_correction"),
-      Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
-        for (int v = 0; v < variable_count<Dim>; ++v) du(i, v) = 0.0;
-      });
+  fill_view<ExecSpace>(REDYN_LABEL("kernels::implicit_zero_correction"), du, 0.0);
   const int colours = static_cast<int>(s.colour_offsets.size()) - 1;
   for (int sweep = 0; sweep < 2 * s.options.sweeps; ++sweep) {
     const bool forward = sweep % 2 == 0;

@@ -48,6 +48,7 @@
 #include "kernels/gradients.hpp"
 #include "kernels/kokkos_compat.hpp"
 #include "kernels/simd_blocks.hpp"
+#include "kernels/small_kernels.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/device_mesh.hpp"
 
@@ -323,10 +324,7 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
   }
   const Kokkos::RangePolicy<ExecSpace> nodes(0, mesh.node_count);
   if (limiter.type == LimiterType::None || limiter.type == LimiterType::VanAlbada) {
-    Kokkos::parallel_for(
-        REDYN_LABEL("kernels::limiter_none"), nodes, KOKKOS_LAMBDA(const Index i) {
-          for (int v = 0; v < nvar; ++v) phi(i, v) = 1.0;
-        });
+    fill_view<ExecSpace>(REDYN_LABEL("kernels::limiter_none"), phi, 1.0);
     return;
   }
   const limiter_detail::Settings<Dim> settings = limiter_detail::settings(limiter, w);

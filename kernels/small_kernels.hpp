@@ -106,14 +106,23 @@ void small_parallel_scan(const std::string& label, Index n, const Functor& funct
       n, [&](const auto& policy) { Kokkos::parallel_scan(label, policy, functor, total); });
 }
 
-/// \brief v(i) = value for every i of a rank-1 View, as small_parallel_for(). Not
-///        Kokkos::deep_copy(v, value): that builds its label string, an allocation per call in
-///        the time loop.
+/// \brief Every element of a rank-1 or rank-2 View set to `value` (v(i) or v(i, k)), as
+///        small_parallel_for() over the first index. Not Kokkos::deep_copy(v, value): that
+///        builds its label string, an allocation per call in the time loop.
 template <class ExecSpace, class View>
 void fill_view(const std::string& label, const View& v, typename View::const_value_type value) {
-  static_assert(View::rank == 1, "fill_view: a rank-1 View");
-  small_parallel_for<ExecSpace>(
-      label, static_cast<Index>(v.extent(0)), KOKKOS_LAMBDA(const Index i) { v(i) = value; });
+  static_assert(View::rank == 1 || View::rank == 2, "fill_view: a rank-1 or rank-2 View");
+  const Index n = static_cast<Index>(v.extent(0));
+  if constexpr (View::rank == 1) {
+    small_parallel_for<ExecSpace>(
+        label, n, KOKKOS_LAMBDA(const Index i) { v(i) = value; });
+  } else {
+    const Index m = static_cast<Index>(v.extent(1));
+    small_parallel_for<ExecSpace>(
+        label, n, KOKKOS_LAMBDA(const Index i) {
+          for (Index k = 0; k < m; ++k) v(i, k) = value;
+        });
+  }
 }
 
 }  // namespace redyn::kernels
