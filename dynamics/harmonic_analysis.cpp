@@ -1,7 +1,8 @@
 #include "dynamics/harmonic_analysis.hpp"
 
+#include "dynamics/eigen_dense.hpp"
+
 #include <fmt/format.h>
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
