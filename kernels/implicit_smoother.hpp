@@ -26,6 +26,7 @@
 #include "kernels/boundary_flux.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/flow_workspace.hpp"
+#include "kernels/simd_blocks.hpp"
 #include "kernels/small_kernels.hpp"
 #include "kernels/view_arguments.hpp"
 #include "mesh/node_colouring.hpp"
@@ -76,6 +77,8 @@ struct ImplicitSmoother {
   Kokkos::View<double* [nvar][nvar], memory_space> slot_jacobian;
   /// Stored: the slot of the same edge at the edge's other node.
   Kokkos::View<Index*, memory_space> twin_slot;
+  /// Stored: the node whose edge list holds each slot (the slot-parallel block assembly).
+  Kokkos::View<Index*, memory_space> slot_node;
   ImplicitOptions options;
   bool storage_allocated = false;  ///< allocate_implicit_storage() ran
 
@@ -98,14 +101,17 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
   if (s.stores_jacobian()) {
     s.slot_jacobian = decltype(s.slot_jacobian)("implicit::slot_jacobian", slots);
     s.twin_slot = decltype(s.twin_slot)("implicit::twin_slot", slots);
+    s.slot_node = decltype(s.slot_node)("implicit::slot_node", slots);
     const auto edge_nodes = mesh.edge_nodes;
     const auto node_edge_offsets = mesh.node_edge_offsets;
     const auto node_edges = mesh.node_edges;
     const auto twin_slot = s.twin_slot;
+    const auto slot_node = s.slot_node;
     Kokkos::parallel_for(
         REDYN_LABEL("kernels::implicit_twin_slots"),
         Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
           for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
+            slot_node(p) = i;
             const Index e = node_edges(p);
             const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
             Index twin = p;  // every edge is in both of its nodes' lists (mesh/device_mesh.hpp)
@@ -230,6 +236,41 @@ KOKKOS_INLINE_FUNCTION void apply_diagonal_inverse(const Inverse& inverse, const
   }
 }
 
+/// Finite-difference step of the slot blocks, relative to each variable's scale.
+inline constexpr double jacobian_relative_step = 1e-7;
+
+/// The first-order flux of node-edge slot p (node i, its edge to node j, the normal and the
+/// face's normal speed oriented out of i) at the current states, `base`, and its one-sided
+/// finite-difference derivatives dF/dU_i, `derivative[r][c]` = dF_r/dU_c: one flux per
+/// conservative variable of node i perturbed by jacobian_relative_step x its scale.
+template <int Dim, class Flux, class Primitives, class EdgeNodes, class Normals, class Speeds,
+          class NodeEdges>
+KOKKOS_FORCEINLINE_FUNCTION void slot_flux_derivatives(
+    const Flux& flux, const IdealGas& gas, const Primitives& prim, const EdgeNodes& edge_nodes,
+    const Normals& normals, const Speeds& edge_speeds, const NodeEdges& node_edges, Index i,
+    Index p, const Primitive<Dim>& wi, const Conservative<Dim>& qi,
+    double (&base)[variable_count<Dim>],
+    double (&derivative)[variable_count<Dim>][variable_count<Dim>]) {
+  constexpr int nvar = variable_count<Dim>;
+  const Index e = node_edges(p);
+  const bool first = edge_nodes(e, 0) == i;
+  const Index j = first ? edge_nodes(e, 1) : edge_nodes(e, 0);
+  Vector<Dim> n;
+  for (int k = 0; k < Dim; ++k) n[k] = (first ? 1.0 : -1.0) * normals(e, k);
+  const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
+  const double ws = (first ? 1.0 : -1.0) * edge_speeds(e);
+  to_array(flux(wi, wj, n, gas, ws), base);
+  REDYN_PRAGMA_UNROLL
+  for (int c = 0; c < nvar; ++c) {
+    double unit[nvar] = {};
+    const double h = jacobian_relative_step * variable_scale(wi, gas, c);
+    unit[c] = 1.0;
+    double perturbed[nvar];
+    to_array(flux(to_primitive(add_scaled(qi, h, unit), gas), wj, n, gas, ws), perturbed);
+    for (int r = 0; r < nvar; ++r) derivative[r][c] = (perturbed[r] - base[r]) / h;
+  }
+}
+
 }  // namespace detail
 
 /// \brief Forms and inverts the diagonal blocks V_i (1/dt_i + c) I + sum_j dF_ij/dU_i +
@@ -269,7 +310,26 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto edge_speeds = mesh.edge_face_speeds;
   const auto boundary_speeds = mesh.boundary_face_speeds;
   const double c_t = time_derivative_coefficient;
-  constexpr double relative_step = 1e-7;
+  constexpr double relative_step = detail::jacobian_relative_step;
+  if (stored) {
+    // The slot blocks first, one slot per lane (the flux evaluations are chains of divisions and
+    // square roots, simd_blocks.hpp); the node pass below sums them in the node's slot order,
+    // which gives the same bits as forming them inside it.
+    const auto slot_node = s.slot_node;
+    simd_parallel_for<ExecSpace>(
+        REDYN_LABEL("kernels::implicit_slot_jacobians"),
+        static_cast<Index>(node_edges.extent(0)), KOKKOS_LAMBDA(const Index p) {
+          const Index i = slot_node(p);
+          const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
+          double base[nvar], derivative[nvar][nvar];
+          detail::slot_flux_derivatives<Dim>(flux, gas, prim, edge_nodes, normals, edge_speeds,
+                                             node_edges, i, p, wi, to_conservative(wi, gas), base,
+                                             derivative);
+          for (int r = 0; r < nvar; ++r) {
+            for (int c = 0; c < nvar; ++c) slot_jacobian(p, r, c) = derivative[r][c];
+          }
+        });
+  }
   Kokkos::parallel_for(
       REDYN_LABEL("kernels::implicit_diagonal"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
       KOKKOS_LAMBDA(const Index i) {
@@ -281,31 +341,18 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
           for (int c = 0; c < nvar; ++c) d[r][c] = r == c ? time_term : 0.0;
         }
         for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
-          const Index e = node_edges(p);
-          const bool first = edge_nodes(e, 0) == i;
-          const Index j = first ? edge_nodes(e, 1) : edge_nodes(e, 0);
-          Vector<Dim> n;
-          for (int k = 0; k < Dim; ++k) n[k] = (first ? 1.0 : -1.0) * normals(e, k);
-          const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
-          const double ws = (first ? 1.0 : -1.0) * edge_speeds(e);
-          double base[nvar];
-          detail::to_array(flux(wi, wj, n, gas, ws), base);
-          if (!stored) {
-            for (int v = 0; v < nvar; ++v) slot_flux(p, v) = base[v];
-          }
-          for (int c = 0; c < nvar; ++c) {
-            double unit[nvar] = {};
-            const double h = relative_step * detail::variable_scale(wi, gas, c);
-            unit[c] = 1.0;
-            double perturbed[nvar];
-            detail::to_array(
-                flux(to_primitive(detail::add_scaled(qi, h, unit), gas), wj, n, gas, ws),
-                perturbed);
-            for (int r = 0; r < nvar; ++r) {
-              const double derivative = (perturbed[r] - base[r]) / h;
-              d[r][c] += derivative;
-              if (stored) slot_jacobian(p, r, c) = derivative;
+          if (stored) {
+            for (int c = 0; c < nvar; ++c) {
+              for (int r = 0; r < nvar; ++r) d[r][c] += slot_jacobian(p, r, c);
             }
+            continue;
+          }
+          double base[nvar], derivative[nvar][nvar];
+          detail::slot_flux_derivatives<Dim>(flux, gas, prim, edge_nodes, normals, edge_speeds,
+                                             node_edges, i, p, wi, qi, base, derivative);
+          for (int v = 0; v < nvar; ++v) slot_flux(p, v) = base[v];
+          for (int c = 0; c < nvar; ++c) {
+            for (int r = 0; r < nvar; ++r) d[r][c] += derivative[r][c];
           }
         }
         for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {

@@ -26,6 +26,15 @@
 #define REDYN_PRAGMA_SIMD
 #endif
 
+/// \brief Full unrolling of a fixed-count loop inside a vectorised body (host GCC and Clang):
+///        GCC vectorises innermost loops only, so a loop over the variables that holds a flux
+///        evaluation must be unrolled for the block loop around it to vectorise.
+#if defined(__GNUC__) && !defined(__CUDA_ARCH__)
+#define REDYN_PRAGMA_UNROLL _Pragma("GCC unroll 8")
+#else
+#define REDYN_PRAGMA_UNROLL
+#endif
+
 namespace redyn::kernels {
 
 using mesh::Index;
