@@ -317,8 +317,8 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     // which gives the same bits as forming them inside it.
     const auto slot_node = s.slot_node;
     simd_parallel_for<ExecSpace>(
-        REDYN_LABEL("kernels::implicit_slot_jacobians"),
-        static_cast<Index>(node_edges.extent(0)), KOKKOS_LAMBDA(const Index p) {
+        REDYN_LABEL("kernels::implicit_slot_jacobians"), static_cast<Index>(node_edges.extent(0)),
+        KOKKOS_LAMBDA(const Index p) {
           const Index i = slot_node(p);
           const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
           double base[nvar], derivative[nvar][nvar];
