@@ -73,12 +73,16 @@ struct ImplicitSmoother {
   Kokkos::View<double* [nvar][nvar], memory_space> diagonal;
   /// Matrix-free: F(W_i, W_j, n_ij) per node-edge slot (empty when stored).
   Kokkos::View<double* [nvar], memory_space> slot_flux;
-  /// Stored: dF(W_i, W_j, n_ij)/dU_i per node-edge slot (empty when matrix-free).
-  Kokkos::View<double* [nvar][nvar], memory_space> slot_jacobian;
+  /// Stored: per node-edge slot p of node i (edge to node j) the block the sweeps multiply
+  /// dU_j by, dF(W_j, W_i, n_ji)/dU_j (the twin slot's own block; empty when matrix-free).
+  /// Kept at the slot that reads it, so that a sweep reads each node's blocks contiguously.
+  Kokkos::View<double* [nvar][nvar], memory_space> neighbour_jacobian;
   /// Stored: the slot of the same edge at the edge's other node.
   Kokkos::View<Index*, memory_space> twin_slot;
   /// Stored: the node whose edge list holds each slot (the slot-parallel block assembly).
   Kokkos::View<Index*, memory_space> slot_node;
+  /// Stored: the other node of each slot's edge (the sweeps' neighbour, without the edge).
+  Kokkos::View<Index*, memory_space> slot_neighbour;
   ImplicitOptions options;
   bool storage_allocated = false;  ///< allocate_implicit_storage() ran
 
@@ -99,14 +103,16 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
   s.diagonal_inverse = decltype(s.diagonal_inverse)("implicit::diagonal_inverse", mesh.node_count);
   const auto slots = mesh.node_edges.extent(0);
   if (s.stores_jacobian()) {
-    s.slot_jacobian = decltype(s.slot_jacobian)("implicit::slot_jacobian", slots);
+    s.neighbour_jacobian = decltype(s.neighbour_jacobian)("implicit::neighbour_jacobian", slots);
     s.twin_slot = decltype(s.twin_slot)("implicit::twin_slot", slots);
     s.slot_node = decltype(s.slot_node)("implicit::slot_node", slots);
+    s.slot_neighbour = decltype(s.slot_neighbour)("implicit::slot_neighbour", slots);
     const auto edge_nodes = mesh.edge_nodes;
     const auto node_edge_offsets = mesh.node_edge_offsets;
     const auto node_edges = mesh.node_edges;
     const auto twin_slot = s.twin_slot;
     const auto slot_node = s.slot_node;
+    const auto slot_neighbour = s.slot_neighbour;
     Kokkos::parallel_for(
         REDYN_LABEL("kernels::implicit_twin_slots"),
         Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
@@ -114,6 +120,7 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
             slot_node(p) = i;
             const Index e = node_edges(p);
             const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+            slot_neighbour(p) = j;
             Index twin = p;  // every edge is in both of its nodes' lists (mesh/device_mesh.hpp)
             for (Index t = node_edge_offsets(j); t < node_edge_offsets(j + 1); ++t) {
               if (node_edges(t) == e) twin = t;
@@ -305,7 +312,8 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto patch_parameters = s.patch_parameters;
   const auto diagonal_inverse = s.diagonal_inverse;
   const auto slot_flux = s.slot_flux;
-  const auto slot_jacobian = s.slot_jacobian;
+  const auto neighbour_jacobian = s.neighbour_jacobian;
+  const auto twin_slot = s.twin_slot;
   const bool stored = s.stores_jacobian();
   const auto edge_speeds = mesh.edge_face_speeds;
   const auto boundary_speeds = mesh.boundary_face_speeds;
@@ -313,20 +321,22 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   constexpr double relative_step = detail::jacobian_relative_step;
   if (stored) {
     // The slot blocks first, one slot per lane (the flux evaluations are chains of divisions and
-    // square roots, simd_blocks.hpp); the node pass below sums them in the node's slot order,
-    // which gives the same bits as forming them inside it.
-    const auto slot_node = s.slot_node;
+    // square roots, simd_blocks.hpp): lane p forms the block of its twin slot t (node j's slot
+    // of the same edge), the one slot p's sweeps read, so that the blocks are written in order.
+    // The node pass below sums each node's own blocks in its slot order, which gives the same
+    // bits as forming them inside it.
+    const auto slot_neighbour = s.slot_neighbour;
     simd_parallel_for<ExecSpace>(
         REDYN_LABEL("kernels::implicit_slot_jacobians"), static_cast<Index>(node_edges.extent(0)),
         KOKKOS_LAMBDA(const Index p) {
-          const Index i = slot_node(p);
-          const Primitive<Dim> wi = load_primitive<Dim>(prim, i);
+          const Index j = slot_neighbour(p);
+          const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
           double base[nvar], derivative[nvar][nvar];
           detail::slot_flux_derivatives<Dim>(flux, gas, prim, edge_nodes, normals, edge_speeds,
-                                             node_edges, i, p, wi, to_conservative(wi, gas), base,
-                                             derivative);
+                                             node_edges, j, twin_slot(p), wj,
+                                             to_conservative(wj, gas), base, derivative);
           for (int r = 0; r < nvar; ++r) {
-            for (int c = 0; c < nvar; ++c) slot_jacobian(p, r, c) = derivative[r][c];
+            for (int c = 0; c < nvar; ++c) neighbour_jacobian(p, r, c) = derivative[r][c];
           }
         });
   }
@@ -343,7 +353,7 @@ void assemble_implicit_diagonal(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
         for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
           if (stored) {
             for (int c = 0; c < nvar; ++c) {
-              for (int r = 0; r < nvar; ++r) d[r][c] += slot_jacobian(p, r, c);
+              for (int r = 0; r < nvar; ++r) d[r][c] += neighbour_jacobian(twin_slot(p), r, c);
             }
             continue;
           }
@@ -477,8 +487,8 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto slot_flux = s.slot_flux;
   const auto edge_speeds = mesh.edge_face_speeds;
   constexpr double relative_step = 1e-7;
-  const auto slot_jacobian = s.slot_jacobian;
-  const auto twin_slot = s.twin_slot;
+  const auto neighbour_jacobian = s.neighbour_jacobian;
+  const auto slot_neighbour = s.slot_neighbour;
   fill_view<ExecSpace>(REDYN_LABEL("kernels::implicit_zero_correction"), du, 0.0);
   const int colours = static_cast<int>(s.colour_offsets.size()) - 1;
   for (int sweep = 0; sweep < 2 * s.options.sweeps; ++sweep) {
@@ -486,7 +496,8 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
     for (int k = 0; k < colours; ++k) {
       const int colour = forward ? k : colours - 1 - k;
       if (s.stores_jacobian()) {
-        // -dF_ij/dU_j dU_j = +dF_ji/dU_j dU_j, the block of the edge's slot at node j.
+        // -dF_ij/dU_j dU_j = +dF_ji/dU_j dU_j, the block of the edge's slot at node j, kept at
+        // slot p.
         Kokkos::parallel_for(
             REDYN_LABEL("kernels::implicit_stored_colour_sweep"),
             Kokkos::RangePolicy<ExecSpace>(s.colour_offsets[colour], s.colour_offsets[colour + 1]),
@@ -495,14 +506,12 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
               double rhs[nvar];
               for (int v = 0; v < nvar; ++v) rhs[v] = -residual(i, v);
               for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
-                const Index e = node_edges(p);
-                const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
-                const Index t = twin_slot(p);
+                const Index j = slot_neighbour(p);
                 double dj[nvar];
                 for (int v = 0; v < nvar; ++v) dj[v] = du(j, v);
                 for (int r = 0; r < nvar; ++r) {
                   double product = 0.0;
-                  for (int c = 0; c < nvar; ++c) product += slot_jacobian(t, r, c) * dj[c];
+                  for (int c = 0; c < nvar; ++c) product += neighbour_jacobian(p, r, c) * dj[c];
                   rhs[r] += product;
                 }
               }

@@ -211,10 +211,10 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
     kernels::ImplicitOptions options;
     options.deferred_storage = true;
     auto deferred = kernels::make_implicit_smoother(dmesh, colouring, patches, options);
-    CHECK(deferred.slot_jacobian.extent(0) == 0);
+    CHECK(deferred.neighbour_jacobian.extent(0) == 0);
     CHECK(deferred.correction.extent(0) == 0);
     kernels::allocate_implicit_storage(deferred, dmesh);
-    CHECK(deferred.slot_jacobian.extent(0) == dmesh.node_edges.extent(0));
+    CHECK(deferred.neighbour_jacobian.extent(0) == dmesh.node_edges.extent(0));
     CHECK(deferred.twin_slot.extent(0) == dmesh.node_edges.extent(0));
     CHECK(deferred.correction.extent(0) == static_cast<std::size_t>(dmesh.node_count));
   }
@@ -224,7 +224,7 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
       const auto [stored, stored_smoother] = correction(flux, kernels::ImplicitJacobian::Stored);
       const auto [free, free_smoother] = correction(flux, kernels::ImplicitJacobian::MatrixFree);
       CHECK(stored_smoother.slot_flux.extent(0) == 0);
-      CHECK(free_smoother.slot_jacobian.extent(0) == 0);
+      CHECK(free_smoother.neighbour_jacobian.extent(0) == 0);
       const auto inverse = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
                                                                stored_smoother.diagonal_inverse);
       double size = 0.0, difference = 0.0, change = 0.0;
@@ -252,12 +252,18 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.node_edges);
       const auto edge_nodes =
           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.edge_nodes);
+      // Each slot's node and neighbour are its node and the edge's other node.
+      const auto slot_node =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stored_smoother.slot_node);
+      const auto slot_neighbour =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stored_smoother.slot_neighbour);
       mesh::Index wrong = 0;
       for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
         for (mesh::Index p = offsets(i); p < offsets(i + 1); ++p) {
           const mesh::Index e = node_edges(p), t = twin(p);
           const mesh::Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
           if (node_edges(t) != e || t < offsets(j) || t >= offsets(j + 1)) ++wrong;
+          if (slot_node(p) != i || slot_neighbour(p) != j) ++wrong;
         }
       }
       CHECK(wrong == 0);
