@@ -209,9 +209,47 @@ struct Settings {
   double wang_eps2[Dim + 2] = {};
 };
 
+/// \brief Grid-wide minimum and maximum of every primitive in one pass over the nodes (one
+///        launch and one host round trip instead of two per primitive). Min and max are exact,
+///        so any order of the joins, i.e. every backend and thread count, gives the same bits.
+template <int Dim, class PrimitiveView>
+struct PrimitiveRange {
+  static constexpr int nvar = variable_count<Dim>;
+  struct value_type {
+    double lo[nvar];
+    double hi[nvar];
+  };
+  PrimitiveView w;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& r) const {
+    for (int v = 0; v < nvar; ++v) {
+      r.lo[v] = Kokkos::reduction_identity<double>::min();
+      r.hi[v] = Kokkos::reduction_identity<double>::max();
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type& d, const value_type& s) const {
+    for (int v = 0; v < nvar; ++v) {
+      d.lo[v] = compat::fmin(d.lo[v], s.lo[v]);
+      d.hi[v] = compat::fmax(d.hi[v], s.hi[v]);
+    }
+  }
+  // Kokkos 3.4's backends join through volatile references as well.
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& d, const volatile value_type& s) const {
+    for (int v = 0; v < nvar; ++v) {
+      d.lo[v] = compat::fmin(d.lo[v], s.lo[v]);
+      d.hi[v] = compat::fmax(d.hi[v], s.hi[v]);
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const Index i, value_type& r) const {
+    for (int v = 0; v < nvar; ++v) {
+      r.lo[v] = compat::fmin(r.lo[v], w(i, v));
+      r.hi[v] = compat::fmax(r.hi[v], w(i, v));
+    }
+  }
+};
+
 /// \brief The settings of `limiter` for the primitives `w`: for Venkatakrishnan-Wang,
-///        eps_v^2 = (eps' range_v)^2 from the grid-wide range of each primitive (Min/Max
-///        reductions are exact, so every backend gives the same bits).
+///        eps_v^2 = (eps' range_v)^2 from the grid-wide range of each primitive.
 template <int Dim, class ExecSpace, class PrimitiveView>
 Settings<Dim> settings(const Limiter<Dim, ExecSpace>& limiter, const PrimitiveView& w) {
   constexpr int nvar = variable_count<Dim>;
@@ -220,18 +258,12 @@ Settings<Dim> settings(const Limiter<Dim, ExecSpace>& limiter, const PrimitiveVi
   s.venkatakrishnan = s.wang || limiter.type == LimiterType::Venkatakrishnan;
   s.tau = limiter.barth_jespersen_roundoff;
   if (s.wang) {
-    const Kokkos::RangePolicy<ExecSpace> nodes(0, limiter.node_count);
+    using Range = PrimitiveRange<Dim, PrimitiveView>;
+    typename Range::value_type range;
+    Kokkos::parallel_reduce(REDYN_LABEL("kernels::limiter_wang_range"),
+                            Kokkos::RangePolicy<ExecSpace>(0, limiter.node_count), Range{w}, range);
     for (int v = 0; v < nvar; ++v) {
-      double lo = 0.0, hi = 0.0;
-      Kokkos::parallel_reduce(
-          REDYN_LABEL("kernels::limiter_wang_range"), nodes,
-          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmin(m, w(i, v)); },
-          Kokkos::Min<double>(lo));
-      Kokkos::parallel_reduce(
-          REDYN_LABEL("kernels::limiter_wang_range"), nodes,
-          KOKKOS_LAMBDA(const Index i, double& m) { m = compat::fmax(m, w(i, v)); },
-          Kokkos::Max<double>(hi));
-      const double e = limiter.wang_epsilon * (hi - lo);
+      const double e = limiter.wang_epsilon * (range.hi[v] - range.lo[v]);
       s.wang_eps2[v] = e * e;
     }
   }
