@@ -279,14 +279,15 @@ const std::string& label(const Settings<Dim>& s) {
 }
 
 /// \brief phi of node i (not None) from its value wi, the bounds w_max, w_min over its
-///        neighbourhood and its gradient g, over its ascending edge list: the factors of the
-///        increments g . (x_j - x_i) / 2 to its edge midpoints.
-template <int Dim, class Coordinates, class EdgeNodes, class Offsets, class Edges, class Epsilon2>
+///        neighbourhood and its gradient g, over its ascending edge list [begin, end) whose
+///        other nodes `neighbour(q)` gives: the factors of the increments g . (x_j - x_i) / 2 to
+///        its edge midpoints.
+template <int Dim, class Coordinates, class Neighbour, class Epsilon2>
 KOKKOS_FORCEINLINE_FUNCTION void node_factors(
     const Settings<Dim>& s, const Epsilon2& epsilon2, const Coordinates& coordinates,
-    const EdgeNodes& edge_nodes, const Offsets& node_edge_offsets, const Edges& node_edges, Index i,
-    const double (&wi)[Dim + 2], const double (&w_max)[Dim + 2], const double (&w_min)[Dim + 2],
-    const double (&g)[Dim + 2][Dim], double (&phi)[Dim + 2]) {
+    const Neighbour& neighbour, Index begin, Index end, Index i, const double (&wi)[Dim + 2],
+    const double (&w_max)[Dim + 2], const double (&w_min)[Dim + 2], const double (&g)[Dim + 2][Dim],
+    double (&phi)[Dim + 2]) {
   constexpr int nvar = variable_count<Dim>;
   double to_max[nvar], to_min[nvar], factor[nvar], roundoff[nvar], eps2[nvar];
   const double eps2_node = s.venkatakrishnan && !s.wang ? epsilon2(i) : 0.0;
@@ -304,10 +305,8 @@ KOKKOS_FORCEINLINE_FUNCTION void node_factors(
   }
   double xi[Dim];
   for (int k = 0; k < Dim; ++k) xi[k] = coordinates(i, k);
-  const Index begin = node_edge_offsets(i), end = node_edge_offsets(i + 1);
   for (Index q = begin; q < end; ++q) {
-    const Index e = node_edges(q);
-    const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+    const Index j = neighbour(q);
     double dx[Dim];
     for (int k = 0; k < Dim; ++k) dx[k] = coordinates(j, k) - xi[k];
     if (s.venkatakrishnan) {
@@ -380,9 +379,13 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
         for (int v = 0; v < nvar; ++v) {
           for (int k = 0; k < Dim; ++k) g[v][k] = grad(i, v, k);
         }
-        limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, edge_nodes,
-                                          node_edge_offsets, node_edges, i, wi, w_max, w_min, g,
-                                          out);
+        const auto neighbour = [&](const Index q) {
+          const Index e = node_edges(q);
+          return edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+        };
+        limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour,
+                                          node_edge_offsets(i), node_edge_offsets(i + 1), i, wi,
+                                          w_max, w_min, g, out);
         for (int v = 0; v < nvar; ++v) phi(i, v) = out[v];
       });
 }
@@ -426,11 +429,17 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
       Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
         // r[k][v]: the primitives innermost, so that the loops over them use contiguous lanes.
         double wi[nvar], w_max[nvar], w_min[nvar], r[Dim][nvar] = {}, g[nvar][Dim], out[nvar];
+        // The neighbours of the first pass, kept for the limiter's pass (up to a bound; a node
+        // with more edges finds them again from its edges).
+        constexpr Index kept = 16;
+        Index neighbours[kept];
+        const Index begin = node_edge_offsets(i), end = node_edge_offsets(i + 1);
         for (int v = 0; v < nvar; ++v) wi[v] = w_max[v] = w_min[v] = w(i, v);
-        for (Index q = node_edge_offsets(i); q < node_edge_offsets(i + 1); ++q) {
+        for (Index q = begin; q < end; ++q) {
           const Index e = node_edges(q);
           const bool first = edge_nodes(e, 0) == i;
           const Index j = first ? edge_nodes(e, 1) : edge_nodes(e, 0);
+          if (q - begin < kept) neighbours[q - begin] = j;
           const double sign = first ? 1.0 : -1.0;
           double ce[Dim];
           for (int k = 0; k < Dim; ++k) ce[k] = sign * c(e, k);
@@ -455,9 +464,18 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
             grad(i, v, k) = sum;
           }
         }
-        limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, edge_nodes,
-                                          node_edge_offsets, node_edges, i, wi, w_max, w_min, g,
-                                          out);
+        if (end - begin <= kept) {
+          const auto neighbour = [&](const Index q) { return neighbours[q - begin]; };
+          limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour, begin, end,
+                                            i, wi, w_max, w_min, g, out);
+        } else {
+          const auto neighbour = [&](const Index q) {
+            const Index e = node_edges(q);
+            return edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+          };
+          limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour, begin, end,
+                                            i, wi, w_max, w_min, g, out);
+        }
         for (int v = 0; v < nvar; ++v) phi(i, v) = out[v];
       });
 }
