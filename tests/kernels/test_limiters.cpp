@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -445,6 +446,18 @@ TEST_CASE("gradients and limiter in one pass give the bits of the two passes", "
   check_fused_pass<2>(m2, sample(m2, SineField<2>()));
   const auto m3 = device_mesh<3>(prepared_mesh("box(type=mixed,nx=4,ny=4,nz=4)", 0.3));
   check_fused_pass<3>(m3, sample(m3, StepField<3>()));
+  // Nodes with more edges than the fused pass keeps for its limiter pass (16): the capsule's
+  // axis, where its segments meet, takes the path that finds the neighbours again.
+  const auto axis = device_mesh<3>(
+      prepared_mesh("capsule3d(surface_cells=16,normal_cells=4,quad_layers=2,segments=8)"));
+  const auto offsets = to_host(axis.node_edge_offsets);
+  Index most = 0;
+  for (Index i = 0; i < axis.node_count; ++i) {
+    most = std::max(most, offsets(i + 1) - offsets(i));
+  }
+  REQUIRE(most > 16);
+  check_fused_pass<3>(axis, sample(axis, StepField<3>()));
+  check_fused_pass<3>(axis, sample(axis, SineField<3>()));
 }
 
 TEST_CASE("limiter factors: published formulas, limits and names", "[unit]") {
