@@ -493,7 +493,11 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const int colours = static_cast<int>(s.colour_offsets.size()) - 1;
   for (int sweep = 0; sweep < 2 * s.options.sweeps; ++sweep) {
     const bool forward = sweep % 2 == 0;
-    for (int k = 0; k < colours; ++k) {
+    // A colour's update reads only its nodes' neighbours, which have other colours (a
+    // distance-1 colouring), so updating the colour a sweep ended with again at the start of
+    // the next (the turn of a symmetric sweep) would repeat the same values bit for bit: each
+    // sweep after the first starts at its second colour.
+    for (int k = sweep == 0 ? 0 : 1; k < colours; ++k) {
       const int colour = forward ? k : colours - 1 - k;
       if (s.stores_jacobian()) {
         // -dF_ij/dU_j dU_j = +dF_ji/dU_j dU_j, the block of the edge's slot at node j, kept at

@@ -17,7 +17,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <utility>
 
@@ -270,6 +272,77 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
       return 0;
     });
   }
+}
+
+TEST_CASE("the colour sweeps give the bits of symmetric Gauss-Seidel over every colour", "[unit]") {
+  // implicit_solve() leaves out the colour a half-sweep ends with at the start of the next
+  // (its update would repeat the same values): against a host reference that updates every
+  // colour in every half-sweep, with the same sums in the same order, dU is bitwise the same.
+  const std::string spec = "rectangle(nx=9,ny=7,type=mixed)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
+  const auto work = kernels::make_flow_workspace(dmesh);
+  const kernels::IdealGas gas{1.4};
+  fill_smooth_state(zone.zone, work, 0.05);
+  auto residual = Kokkos::create_mirror_view(work.residual);
+  const auto& x = zone.zone.coordinates;
+  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+    for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
+  }
+  Kokkos::deep_copy(work.residual, residual);
+  const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
+  REQUIRE(colouring.colour_count() >= 2);
+  kernels::ImplicitOptions options;
+  options.sweeps = 3;
+  const auto smoother =
+      kernels::make_implicit_smoother(dmesh, colouring, outflow_patches(zone, dmesh), options);
+  const kernels::RoeFlux flux;
+  kernels::assemble_implicit_diagonal(dmesh, work, smoother, flux, gas);
+  kernels::implicit_solve(dmesh, work, smoother, work.residual, flux, gas);
+  const auto h = [](const auto& v) {
+    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  };
+  const auto solved = h(smoother.correction);
+  const auto blocks = h(smoother.neighbour_jacobian);
+  const auto neighbour = h(smoother.slot_neighbour);
+  const auto inverse = h(smoother.diagonal_inverse);
+  const auto offsets = h(dmesh.node_edge_offsets);
+  std::vector<double> du(static_cast<std::size_t>(dmesh.node_count) * 4, 0.0);
+  const int colours = colouring.colour_count();
+  for (int sweep = 0; sweep < 2 * options.sweeps; ++sweep) {
+    for (int k = 0; k < colours; ++k) {
+      const int colour = sweep % 2 == 0 ? k : colours - 1 - k;
+      for (mesh::Index q = colouring.offsets[colour]; q < colouring.offsets[colour + 1]; ++q) {
+        const mesh::Index i = colouring.nodes[q];
+        double rhs[4];
+        for (int v = 0; v < 4; ++v) rhs[v] = -residual(i, v);
+        for (mesh::Index p = offsets(i); p < offsets(i + 1); ++p) {
+          const mesh::Index j = neighbour(p);
+          for (int r = 0; r < 4; ++r) {
+            double product = 0.0;
+            for (int c = 0; c < 4; ++c) product += blocks(p, r, c) * du[4 * j + c];
+            rhs[r] += product;
+          }
+        }
+        for (int r = 0; r < 4; ++r) {
+          double value = 0.0;
+          for (int c = 0; c < 4; ++c) value += inverse(i, r, c) * rhs[c];
+          du[4 * i + r] = value;
+        }
+      }
+    }
+  }
+  mesh::Index differing = 0;
+  double largest = 0.0;
+  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+    for (int v = 0; v < 4; ++v) {
+      if (std::memcmp(&du[4 * i + v], &solved(i, v), sizeof(double)) != 0) ++differing;
+      largest = std::max(largest, std::abs(du[4 * i + v]));
+    }
+  }
+  CHECK(largest > 0.0);
+  CHECK(differing == 0);
 }
 
 TEST_CASE("relaxed implicit correction: per-node factors, or their minimum everywhere", "[unit]") {
