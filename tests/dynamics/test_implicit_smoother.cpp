@@ -100,16 +100,41 @@ std::vector<kernels::PatchCondition<2>> outflow_patches(const mesh::PreparedZone
   return patches;
 }
 
+/// A generated 2-D zone with its device mesh and a workspace holding fill_smooth_state().
+struct SmoothStateCase {
+  mesh::PreparedZone zone;
+  mesh::DeviceMesh<2, Space> dmesh;
+  kernels::FlowWorkspace<2, Space> work;
+};
+
+SmoothStateCase smooth_state_case(const std::string& spec, double dt_scale) {
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  SmoothStateCase c{mesh::prepare_zone(generated.zones[0], spec), {}, {}};
+  c.dmesh = mesh::make_device_mesh<2, Space>(c.zone.zone, c.zone.metrics);
+  c.work = kernels::make_flow_workspace(c.dmesh);
+  fill_smooth_state(c.zone.zone, c.work, dt_scale);
+  return c;
+}
+
+/// R_i = sin(1 + 3 x + v y) per variable v in the workspace's residual; returns its host copy.
+auto fill_sine_residual(const SmoothStateCase& c) {
+  auto residual = Kokkos::create_mirror_view(c.work.residual);
+  const auto& x = c.zone.zone.coordinates;
+  for (mesh::Index i = 0; i < c.dmesh.node_count; ++i) {
+    for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
+  }
+  Kokkos::deep_copy(c.work.residual, residual);
+  return residual;
+}
+
 }  // namespace
 
 TEST_CASE("implicit diagonal block by finite differences matches the analytic Jacobian", "[unit]") {
-  const std::string spec = "rectangle(nx=5,ny=4,type=mixed)";
-  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
-  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
-  const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
-  const auto work = kernels::make_flow_workspace(dmesh);
+  const SmoothStateCase sc = smooth_state_case("rectangle(nx=5,ny=4,type=mixed)", 0.01);
+  const mesh::PreparedZone& zone = sc.zone;
+  const auto& dmesh = sc.dmesh;
+  const auto& work = sc.work;
   const kernels::IdealGas gas{1.4};
-  fill_smooth_state(zone.zone, work, 0.01);
   const auto prim = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.primitive);
   const auto dt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.time_step);
   const std::vector<kernels::PatchCondition<2>> patches = outflow_patches(zone, dmesh);
@@ -179,19 +204,12 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
   // the directional finite difference of F(W_i, W_j + eps dU_j, n_ij): both approximate the
   // first-order flux Jacobian to about the finite-difference step (1e-7 relative), for Roe,
   // HLLC and AUSM+-up, on a grid moving with non-zero face speeds.
-  const std::string spec = "rectangle(nx=9,ny=7,type=mixed)";
-  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
-  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
-  auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
-  const auto work = kernels::make_flow_workspace(dmesh);
+  SmoothStateCase sc = smooth_state_case("rectangle(nx=9,ny=7,type=mixed)", 0.05);
+  const mesh::PreparedZone& zone = sc.zone;
+  auto& dmesh = sc.dmesh;
+  const auto& work = sc.work;
   const kernels::IdealGas gas{1.4};
-  fill_smooth_state(zone.zone, work, 0.05);
-  auto residual = Kokkos::create_mirror_view(work.residual);
-  const auto& x = zone.zone.coordinates;
-  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
-    for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
-  }
-  Kokkos::deep_copy(work.residual, residual);
+  const auto residual = fill_sine_residual(sc);
   auto speeds = Kokkos::create_mirror_view(dmesh.edge_face_speeds);
   for (std::size_t e = 0; e < speeds.extent(0); ++e) speeds(e) = 0.01 * std::cos(double(e));
   dmesh.edge_face_speeds = decltype(dmesh.edge_face_speeds)("test::edge_speeds", speeds.extent(0));
@@ -278,19 +296,12 @@ TEST_CASE("the colour sweeps give the bits of symmetric Gauss-Seidel over every 
   // implicit_solve() leaves out the colour a half-sweep ends with at the start of the next
   // (its update would repeat the same values): against a host reference that updates every
   // colour in every half-sweep, with the same sums in the same order, dU is bitwise the same.
-  const std::string spec = "rectangle(nx=9,ny=7,type=mixed)";
-  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
-  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
-  const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
-  const auto work = kernels::make_flow_workspace(dmesh);
+  const SmoothStateCase sc = smooth_state_case("rectangle(nx=9,ny=7,type=mixed)", 0.05);
+  const mesh::PreparedZone& zone = sc.zone;
+  const auto& dmesh = sc.dmesh;
+  const auto& work = sc.work;
   const kernels::IdealGas gas{1.4};
-  fill_smooth_state(zone.zone, work, 0.05);
-  auto residual = Kokkos::create_mirror_view(work.residual);
-  const auto& x = zone.zone.coordinates;
-  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
-    for (int v = 0; v < 4; ++v) residual(i, v) = std::sin(1.0 + 3.0 * x[i].x + v * x[i].y);
-  }
-  Kokkos::deep_copy(work.residual, residual);
+  const auto residual = fill_sine_residual(sc);
   const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
   REQUIRE(colouring.colour_count() >= 2);
   kernels::ImplicitOptions options;
