@@ -79,8 +79,6 @@ struct ImplicitSmoother {
   Kokkos::View<double* [nvar][nvar], memory_space> neighbour_jacobian;
   /// Stored: the slot of the same edge at the edge's other node.
   Kokkos::View<Index*, memory_space> twin_slot;
-  /// Stored: the node whose edge list holds each slot (the slot-parallel block assembly).
-  Kokkos::View<Index*, memory_space> slot_node;
   /// Stored: the other node of each slot's edge (the sweeps' neighbour, without the edge).
   Kokkos::View<Index*, memory_space> slot_neighbour;
   ImplicitOptions options;
@@ -105,19 +103,16 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
   if (s.stores_jacobian()) {
     s.neighbour_jacobian = decltype(s.neighbour_jacobian)("implicit::neighbour_jacobian", slots);
     s.twin_slot = decltype(s.twin_slot)("implicit::twin_slot", slots);
-    s.slot_node = decltype(s.slot_node)("implicit::slot_node", slots);
     s.slot_neighbour = decltype(s.slot_neighbour)("implicit::slot_neighbour", slots);
     const auto edge_nodes = mesh.edge_nodes;
     const auto node_edge_offsets = mesh.node_edge_offsets;
     const auto node_edges = mesh.node_edges;
     const auto twin_slot = s.twin_slot;
-    const auto slot_node = s.slot_node;
     const auto slot_neighbour = s.slot_neighbour;
     Kokkos::parallel_for(
         REDYN_LABEL("kernels::implicit_twin_slots"),
         Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count), KOKKOS_LAMBDA(const Index i) {
           for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
-            slot_node(p) = i;
             const Index e = node_edges(p);
             const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
             slot_neighbour(p) = j;
@@ -486,7 +481,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto diagonal_inverse = s.diagonal_inverse;
   const auto slot_flux = s.slot_flux;
   const auto edge_speeds = mesh.edge_face_speeds;
-  constexpr double relative_step = 1e-7;
+  constexpr double relative_step = detail::jacobian_relative_step;
   const auto neighbour_jacobian = s.neighbour_jacobian;
   const auto slot_neighbour = s.slot_neighbour;
   fill_view<ExecSpace>(REDYN_LABEL("kernels::implicit_zero_correction"), du, 0.0);

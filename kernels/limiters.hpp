@@ -278,6 +278,19 @@ const std::string& label(const Settings<Dim>& s) {
                                      : REDYN_LABEL("kernels::limiter_barth_jespersen"));
 }
 
+/// \brief The other node of node i's edge list entry q (node_factors()' neighbour from the
+///        mesh's edge list).
+template <class EdgeNodes, class Edges>
+struct EdgeListNeighbour {
+  const EdgeNodes& edge_nodes;  // references: no View copies inside the kernel
+  const Edges& node_edges;
+  Index i;
+  KOKKOS_FORCEINLINE_FUNCTION Index operator()(const Index q) const {
+    const Index e = node_edges(q);
+    return edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+  }
+};
+
 /// \brief phi of node i (not None) from its value wi, the bounds w_max, w_min over its
 ///        neighbourhood and its gradient g, over its ascending edge list [begin, end) whose
 ///        other nodes `neighbour(q)` gives: the factors of the increments g . (x_j - x_i) / 2 to
@@ -379,10 +392,8 @@ void compute_limiters(const Limiter<Dim, ExecSpace>& limiter,
         for (int v = 0; v < nvar; ++v) {
           for (int k = 0; k < Dim; ++k) g[v][k] = grad(i, v, k);
         }
-        const auto neighbour = [&](const Index q) {
-          const Index e = node_edges(q);
-          return edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
-        };
+        const limiter_detail::EdgeListNeighbour<decltype(edge_nodes), decltype(node_edges)>
+            neighbour{edge_nodes, node_edges, i};
         limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour,
                                           node_edge_offsets(i), node_edge_offsets(i + 1), i, wi,
                                           w_max, w_min, g, out);
@@ -469,10 +480,8 @@ void compute_gradients_and_limiters(const GradientOperator<Dim, ExecSpace>& op,
           limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour, begin, end,
                                             i, wi, w_max, w_min, g, out);
         } else {
-          const auto neighbour = [&](const Index q) {
-            const Index e = node_edges(q);
-            return edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
-          };
+          const limiter_detail::EdgeListNeighbour<decltype(edge_nodes), decltype(node_edges)>
+              neighbour{edge_nodes, node_edges, i};
           limiter_detail::node_factors<Dim>(settings, epsilon2, coordinates, neighbour, begin, end,
                                             i, wi, w_max, w_min, g, out);
         }

@@ -100,6 +100,12 @@ std::vector<kernels::PatchCondition<2>> outflow_patches(const mesh::PreparedZone
   return patches;
 }
 
+/// A host copy of a device View.
+template <class View>
+auto host_copy(const View& v) {
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+}
+
 /// A generated 2-D zone with its device mesh and a workspace holding fill_smooth_state().
 struct SmoothStateCase {
   mesh::PreparedZone zone;
@@ -131,9 +137,7 @@ auto fill_sine_residual(const SmoothStateCase& c) {
 
 TEST_CASE("implicit diagonal block by finite differences matches the analytic Jacobian", "[unit]") {
   const SmoothStateCase sc = smooth_state_case("rectangle(nx=5,ny=4,type=mixed)", 0.01);
-  const mesh::PreparedZone& zone = sc.zone;
-  const auto& dmesh = sc.dmesh;
-  const auto& work = sc.work;
+  const auto& [zone, dmesh, work] = sc;
   const kernels::IdealGas gas{1.4};
   const auto prim = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.primitive);
   const auto dt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), work.time_step);
@@ -144,17 +148,14 @@ TEST_CASE("implicit diagonal block by finite differences matches the analytic Ja
   kernels::assemble_implicit_diagonal(dmesh, work, smoother, flux, gas);
   const auto inverse =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), smoother.diagonal_inverse);
-  const auto h = [](const auto& v) {
-    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  };
-  const auto offsets = h(dmesh.node_edge_offsets);
-  const auto node_edges = h(dmesh.node_edges);
-  const auto edge_nodes = h(dmesh.edge_nodes);
-  const auto normals = h(dmesh.edge_normals);
-  const auto b_offsets = h(dmesh.node_boundary_offsets);
-  const auto b_entries = h(dmesh.node_boundary_entries);
-  const auto b_normals = h(dmesh.boundary_normals);
-  const auto volumes = h(dmesh.dual_volumes);
+  const auto offsets = host_copy(dmesh.node_edge_offsets);
+  const auto node_edges = host_copy(dmesh.node_edges);
+  const auto edge_nodes = host_copy(dmesh.edge_nodes);
+  const auto normals = host_copy(dmesh.edge_normals);
+  const auto b_offsets = host_copy(dmesh.node_boundary_offsets);
+  const auto b_entries = host_copy(dmesh.node_boundary_entries);
+  const auto b_normals = host_copy(dmesh.boundary_normals);
+  const auto volumes = host_copy(dmesh.dual_volumes);
   double worst = 0.0;
   for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
     kernels::Primitive<2> w;
@@ -205,9 +206,7 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
   // first-order flux Jacobian to about the finite-difference step (1e-7 relative), for Roe,
   // HLLC and AUSM+-up, on a grid moving with non-zero face speeds.
   SmoothStateCase sc = smooth_state_case("rectangle(nx=9,ny=7,type=mixed)", 0.05);
-  const mesh::PreparedZone& zone = sc.zone;
-  auto& dmesh = sc.dmesh;
-  const auto& work = sc.work;
+  auto& [zone, dmesh, work] = sc;  // dmesh: the test sets its face speeds
   const kernels::IdealGas gas{1.4};
   const auto residual = fill_sine_residual(sc);
   auto speeds = Kokkos::create_mirror_view(dmesh.edge_face_speeds);
@@ -272,9 +271,7 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.node_edges);
       const auto edge_nodes =
           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.edge_nodes);
-      // Each slot's node and neighbour are its node and the edge's other node.
-      const auto slot_node =
-          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stored_smoother.slot_node);
+      // Each slot's neighbour is the edge's other node.
       const auto slot_neighbour =
           Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stored_smoother.slot_neighbour);
       mesh::Index wrong = 0;
@@ -283,7 +280,7 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
           const mesh::Index e = node_edges(p), t = twin(p);
           const mesh::Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
           if (node_edges(t) != e || t < offsets(j) || t >= offsets(j + 1)) ++wrong;
-          if (slot_node(p) != i || slot_neighbour(p) != j) ++wrong;
+          if (slot_neighbour(p) != j) ++wrong;
         }
       }
       CHECK(wrong == 0);
@@ -297,9 +294,7 @@ TEST_CASE("the colour sweeps give the bits of symmetric Gauss-Seidel over every 
   // (its update would repeat the same values): against a host reference that updates every
   // colour in every half-sweep, with the same sums in the same order, dU is bitwise the same.
   const SmoothStateCase sc = smooth_state_case("rectangle(nx=9,ny=7,type=mixed)", 0.05);
-  const mesh::PreparedZone& zone = sc.zone;
-  const auto& dmesh = sc.dmesh;
-  const auto& work = sc.work;
+  const auto& [zone, dmesh, work] = sc;
   const kernels::IdealGas gas{1.4};
   const auto residual = fill_sine_residual(sc);
   const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
@@ -311,14 +306,11 @@ TEST_CASE("the colour sweeps give the bits of symmetric Gauss-Seidel over every 
   const kernels::RoeFlux flux;
   kernels::assemble_implicit_diagonal(dmesh, work, smoother, flux, gas);
   kernels::implicit_solve(dmesh, work, smoother, work.residual, flux, gas);
-  const auto h = [](const auto& v) {
-    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  };
-  const auto solved = h(smoother.correction);
-  const auto blocks = h(smoother.neighbour_jacobian);
-  const auto neighbour = h(smoother.slot_neighbour);
-  const auto inverse = h(smoother.diagonal_inverse);
-  const auto offsets = h(dmesh.node_edge_offsets);
+  const auto solved = host_copy(smoother.correction);
+  const auto blocks = host_copy(smoother.neighbour_jacobian);
+  const auto neighbour = host_copy(smoother.slot_neighbour);
+  const auto inverse = host_copy(smoother.diagonal_inverse);
+  const auto offsets = host_copy(dmesh.node_edge_offsets);
   std::vector<double> du(static_cast<std::size_t>(dmesh.node_count) * 4, 0.0);
   const int colours = colouring.colour_count();
   for (int sweep = 0; sweep < 2 * options.sweeps; ++sweep) {
