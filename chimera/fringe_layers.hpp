@@ -11,6 +11,8 @@
 #include "chimera/overset_grid.hpp"
 #include "chimera/overset_settings.hpp"
 
+#include <string>
+
 namespace redyn::chimera {
 
 namespace detail {
@@ -40,10 +42,37 @@ void mark_layer(const mesh::DeviceMesh<Dim, ExecSpace>& m,
         out(i) = s;
       });
 }
+
+/// Lists the nodes i in [0, n) with selected(i), ascending, into `list` and returns how many
+/// (an exclusive scan; the count reaches the host through counts(0)).
+template <class ExecSpace, class Selected>
+Index list_nodes(const std::string& label, const Index n,
+                 const Kokkos::View<Index*, typename ExecSpace::memory_space>& list,
+                 const Kokkos::View<Index*, typename ExecSpace::memory_space>& counts,
+                 const Selected& selected) {
+  Kokkos::parallel_scan(
+      label, Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(const Index i, Index& slot, const bool final) {
+        const bool chosen = selected(i);
+        if (final && chosen) {
+          list(slot) = i;
+        }
+        slot += chosen ? 1 : 0;
+        if (final && i + 1 == n) {
+          counts(0) = slot;
+        }
+      });
+  Index total = 0;
+  if (n > 0) {
+    Kokkos::deep_copy(total, Kokkos::subview(counts, 0));
+  }
+  return total;
+}
 }  // namespace detail
 
 /// \brief Sets g.status for grid g (mesh m) cut by the wall of `cutter` (coordinates y), then
-///        lists the receivers (every fringe node, ascending) in g.receivers / g.receiver_count.
+///        lists the receivers (every fringe node, ascending) in g.receivers / g.receiver_count
+///        and the hole nodes in g.holes / g.hole_count.
 template <int Dim, class ExecSpace, class CoordinateView>
 void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
                             const mesh::DeviceMesh<Dim, ExecSpace>& m,
@@ -112,26 +141,12 @@ void mark_holes_and_fringes(OversetGrid<Dim, ExecSpace>& g,
         b(i) = a(i) == field_node && outer(i) ? outer_layer1 : a(i);
       });
   detail::mark_layer(m, b, a, outer_layer1, outer_layer2);
-  const auto receivers = g.receivers;
-  const auto counts = g.counts;
-  const Index n = m.node_count;
-  Kokkos::parallel_scan(
-      REDYN_LABEL("chimera::list_receivers"), Policy(0, n),
-      KOKKOS_LAMBDA(const Index i, Index& slot, const bool final) {
-        const bool receives = a(i) >= fringe_layer1;
-        if (final && receives) {
-          receivers(slot) = i;
-        }
-        slot += receives ? 1 : 0;
-        if (final && i + 1 == n) {
-          counts(0) = slot;
-        }
-      });
-  Index total = 0;
-  if (n > 0) {
-    Kokkos::deep_copy(total, Kokkos::subview(counts, 0));
-  }
-  g.receiver_count = total;
+  g.receiver_count = detail::list_nodes<ExecSpace>(
+      REDYN_LABEL("chimera::list_receivers"), m.node_count, g.receivers, g.counts,
+      KOKKOS_LAMBDA(const Index i) { return a(i) >= fringe_layer1; });
+  g.hole_count = detail::list_nodes<ExecSpace>(
+      REDYN_LABEL("chimera::list_holes"), m.node_count, g.holes, g.counts,
+      KOKKOS_LAMBDA(const Index i) { return a(i) == hole_node; });
 }
 
 }  // namespace redyn::chimera

@@ -15,6 +15,8 @@
 #include "chimera/chimera_report.hpp"
 #include "chimera/donor_search.hpp"
 #include "chimera/fringe_layers.hpp"
+#include "kernels/flow_workspace.hpp"
+#include "kernels/gas.hpp"
 
 #include <array>
 #include <string>
@@ -105,6 +107,114 @@ std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace
   return reports;
 }
 
+namespace detail {
+/// Donor values of a grid whose primitives are current: its primitive View.
+template <class PrimitiveView>
+struct PrimitiveDonors {
+  PrimitiveView prim;
+  template <int N>
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, double (&q)[N]) const {
+    for (int v = 0; v < N; ++v) {
+      q[v] = prim(n, v);
+    }
+  }
+};
+
+/// Donor values of a grid after a stage update, whose primitives are stale: converted from its
+/// conservative state where they are read (kernels::to_primitive, the expressions of the
+/// residual's primitives pass, so the same bits as refreshing every node first). Once this
+/// grid's own receivers are interpolated (`receivers_current`), they give their interpolated
+/// primitives, as the refreshed View holds after its interpolation.
+template <int Dim, class StateView, class StatusView>
+struct ConservativeDonors {
+  StateView u, prim;
+  StatusView status;
+  kernels::IdealGas gas;
+  bool receivers_current = false;
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, double (&q)[Dim + 2]) const {
+    if (receivers_current && status(n) >= fringe_layer1) {
+      for (int v = 0; v < Dim + 2; ++v) {
+        q[v] = prim(n, v);
+      }
+      return;
+    }
+    const kernels::Primitive<Dim> w =
+        kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas);
+    q[0] = w.rho;
+    for (int k = 0; k < Dim; ++k) {
+      q[1 + k] = w.u[k];
+    }
+    q[Dim + 1] = w.p;
+  }
+};
+
+/// Receivers that take the interpolated primitives only (orphans keep their value).
+template <class PrimitiveView>
+struct PrimitiveReceivers {
+  PrimitiveView prim;
+  template <int N>
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const double (&q)[N]) const {
+    for (int v = 0; v < N; ++v) {
+      prim(n, v) = q[v];
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void orphan(const Index) const {}
+};
+
+/// Receivers of a flow grid: the interpolated primitives and the conservative state made from
+/// them; an orphan keeps its state, through the same round trip (primitive of its state, then
+/// the state of that primitive) as every other receiver.
+template <int Dim, class StateView>
+struct FlowReceivers {
+  StateView u, prim;
+  kernels::IdealGas gas;
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const double (&q)[Dim + 2]) const {
+    kernels::Primitive<Dim> w;
+    w.rho = q[0];
+    for (int k = 0; k < Dim; ++k) {
+      w.u[k] = q[1 + k];
+    }
+    w.p = q[Dim + 1];
+    store(prim, n, w);
+    store(u, n, kernels::to_conservative(w, gas));
+  }
+  KOKKOS_INLINE_FUNCTION void orphan(const Index n) const {
+    const kernels::Primitive<Dim> w =
+        kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas);
+    store(prim, n, w);
+    store(u, n, kernels::to_conservative(w, gas));
+  }
+};
+
+/// The receivers of grid g: sum_k w_k donors(n_k) into receivers(node), in donor order.
+template <int Dim, class ExecSpace, class Donors, class Receivers>
+void interpolate_fringe(const OversetGrid<Dim, ExecSpace>& g, const Donors& donors,
+                        const Receivers& receive) {
+  constexpr int nvar = Dim + 2;
+  const auto receivers = g.receivers;
+  const auto donor = g.donor_element;
+  const auto nodes = g.donor_nodes;
+  const auto weights = g.donor_weights;
+  Kokkos::parallel_for(
+      REDYN_LABEL("chimera::interpolate_fringe"),
+      Kokkos::RangePolicy<ExecSpace>(0, g.receiver_count), KOKKOS_LAMBDA(const Index t) {
+        if (donor(t) < 0) {
+          receive.orphan(receivers(t));
+          return;
+        }
+        double q[nvar] = {};
+        for (int k = 0; k < max_element_nodes && nodes(t, k) >= 0; ++k) {
+          double d[nvar];
+          donors(nodes(t, k), d);
+          for (int v = 0; v < nvar; ++v) {
+            q[v] += weights(t, k) * d[v];
+          }
+        }
+        receive(receivers(t), q);
+      });
+}
+}  // namespace detail
+
 /// \brief Linear interpolation of the primitive variables into the fringe: grid 0's receivers
 ///        from grid 1's donor elements, then grid 1's from grid 0's (in that order; a donor
 ///        element may hold fringe nodes of its grid). prim0, prim1: Views (nodes, Dim+2) of
@@ -113,28 +223,54 @@ template <int Dim, class ExecSpace, class PrimitiveView>
 void interpolate_fringes(const OversetAssembly<Dim, ExecSpace>& a, const PrimitiveView& prim0,
                          const PrimitiveView& prim1) {
   compat::ScopedRegion region(REDYN_LABEL("chimera::interpolate_fringes"));
-  constexpr int nvar = Dim + 2;
+  detail::interpolate_fringe(a.grids[0], detail::PrimitiveDonors<PrimitiveView>{prim1},
+                             detail::PrimitiveReceivers<PrimitiveView>{prim0});
+  detail::interpolate_fringe(a.grids[1], detail::PrimitiveDonors<PrimitiveView>{prim0},
+                             detail::PrimitiveReceivers<PrimitiveView>{prim1});
+}
+
+/// \brief One grid's flow state for couple_overset(): conservative state, primitives (current
+///        only where the coupling writes them) and the state at the step's start.
+template <class StateView>
+struct OversetFlowState {
+  StateView conservative, primitive, stage_start;
+};
+
+/// \brief The overset coupling after a stage update of both grids: interpolate_fringes() of
+///        the primitives of the updated states (converted at the donor nodes only, instead of
+///        refreshing every node's primitives first: the same bits), the receivers' conservative
+///        states from their interpolated primitives (orphans: the same round trip from their
+///        own state), and every hole node back to its state at the step's start (holes are not
+///        computed; an implicit correction may have touched them). Work over the receivers and
+///        holes only; the other nodes' primitives are left stale (the next residual refreshes
+///        them).
+template <int Dim, class ExecSpace, class StateView>
+void couple_overset(const OversetAssembly<Dim, ExecSpace>& a, const OversetFlowState<StateView>& s0,
+                    const OversetFlowState<StateView>& s1, const kernels::IdealGas& gas) {
+  compat::ScopedRegion region(REDYN_LABEL("chimera::couple_overset"));
+  using Status = decltype(a.grids[0].status);
+  using Donors = detail::ConservativeDonors<Dim, StateView, Status>;
+  using Receivers = detail::FlowReceivers<Dim, StateView>;
+  detail::interpolate_fringe(a.grids[0],
+                             Donors{s1.conservative, s1.primitive, a.grids[1].status, gas, false},
+                             Receivers{s0.conservative, s0.primitive, gas});
+  detail::interpolate_fringe(a.grids[1],
+                             Donors{s0.conservative, s0.primitive, a.grids[0].status, gas, true},
+                             Receivers{s1.conservative, s1.primitive, gas});
   for (int g = 0; g < 2; ++g) {
-    const PrimitiveView target = g == 0 ? prim0 : prim1;
-    const PrimitiveView source = g == 0 ? prim1 : prim0;
-    const auto receivers = a.grids[g].receivers;
-    const auto donor = a.grids[g].donor_element;
-    const auto nodes = a.grids[g].donor_nodes;
-    const auto weights = a.grids[g].donor_weights;
+    const OversetFlowState<StateView>& s = g == 0 ? s0 : s1;
+    if (a.grids[g].hole_count == 0) {
+      continue;
+    }
+    const auto holes = a.grids[g].holes;
+    const auto u = s.conservative;
+    const auto u0 = s.stage_start;
     Kokkos::parallel_for(
-        REDYN_LABEL("chimera::interpolate_fringe"),
-        Kokkos::RangePolicy<ExecSpace>(0, a.grids[g].receiver_count), KOKKOS_LAMBDA(const Index t) {
-          if (donor(t) < 0) {
-            return;
-          }
-          double q[nvar] = {};
-          for (int k = 0; k < max_element_nodes && nodes(t, k) >= 0; ++k) {
-            for (int v = 0; v < nvar; ++v) {
-              q[v] += weights(t, k) * source(nodes(t, k), v);
-            }
-          }
-          for (int v = 0; v < nvar; ++v) {
-            target(receivers(t), v) = q[v];
+        REDYN_LABEL("chimera::hole_states"),
+        Kokkos::RangePolicy<ExecSpace>(0, a.grids[g].hole_count), KOKKOS_LAMBDA(const Index t) {
+          const Index n = holes(t);
+          for (int v = 0; v < Dim + 2; ++v) {
+            u(n, v) = u0(n, v);
           }
         });
   }

@@ -67,7 +67,9 @@ struct OversetGrid {
   View<double* [max_element_nodes]> donor_weights;
   View<int*> donor_kind;
   View<Index*> orphans;  ///< receiver nodes without donor, ascending
-  View<Index*> counts;   ///< work: per-step counters
+  Index hole_count = 0;
+  View<Index*> holes;   ///< hole nodes, ascending (they keep the step's start state)
+  View<Index*> counts;  ///< work: per-step counters
   /// Host copies for the reports (allocated once).
   typename View<Index*>::HostMirror counts_host;
   typename View<Index*>::HostMirror orphans_host;
@@ -202,6 +204,7 @@ OversetGrid<Dim, ExecSpace> make_overset_grid(const mesh::Zone& zone,
       typename G::template View<double* [max_element_nodes]>(l + "::donor_weights", nn);
   g.donor_kind = typename G::template View<int*>(l + "::donor_kind", nn);
   g.orphans = typename G::template View<Index*>(l + "::orphans", nn);
+  g.holes = typename G::template View<Index*>(l + "::holes", nn);
   g.counts = typename G::template View<Index*>(l + "::counts", 8);
   g.counts_host = Kokkos::create_mirror(g.counts);
   g.orphans_host = Kokkos::create_mirror(g.orphans);

@@ -318,15 +318,13 @@ class ChimeraFlow {
       }
     }
     if (m_overset) {
-      // The donors' primitives must be current; the residual recomputes them anyway.
-      Solver& s0 = *m_solvers[m_overset_grids[0]];
-      Solver& s1 = *m_solvers[m_overset_grids[1]];
-      s0.refresh_primitives();
-      s1.refresh_primitives();
-      chimera::interpolate_fringes(*m_overset, s0.workspace().primitive, s1.workspace().primitive);
-      for (int k = 0; k < 2; ++k) {
-        apply_overset_states(*m_solvers[m_overset_grids[k]], m_overset->grids[k]);
-      }
+      const auto state = [&](std::size_t g) {
+        const auto& w = m_solvers[m_overset_grids[g]]->workspace();
+        return chimera::OversetFlowState<
+            typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView>{w.conservative, w.primitive,
+                                                                        w.stage_start};
+      };
+      chimera::couple_overset(*m_overset, state(0), state(1), m_solvers[m_overset_grids[0]]->gas());
     }
   }
 
@@ -423,32 +421,6 @@ class ChimeraFlow {
           } else {
             for (int k = 0; k < nvar; ++k) r(i, k) = v(i) * scratch(i, k);
           }
-        });
-  }
-
-  /// Receivers: conservative state from the interpolated primitives; holes: the state of the
-  /// step's start (they are not computed; an implicit correction may have touched them).
-  static void apply_overset_states(Solver& s, const chimera::OversetGrid<Dim, ExecSpace>& g) {
-    const auto& w = s.workspace();
-    const auto u = w.conservative;
-    const auto q = w.primitive;
-    const auto u0 = w.stage_start;
-    const auto status = g.status;
-    const kernels::IdealGas gas = s.gas();
-    Kokkos::parallel_for(
-        REDYN_LABEL("chimera::overset_states"), Kokkos::RangePolicy<ExecSpace>(0, s.node_count()),
-        KOKKOS_LAMBDA(const Index i) {
-          const int st = status(i);
-          if (st == chimera::field_node) return;
-          if (st == chimera::hole_node) {
-            for (int k = 0; k < nvar; ++k) u(i, k) = u0(i, k);
-            return;
-          }
-          const kernels::Conservative<Dim> c =
-              kernels::to_conservative(kernels::load_primitive<Dim>(q, i), gas);
-          u(i, 0) = c.rho;
-          for (int k = 0; k < Dim; ++k) u(i, 1 + k) = c.m[k];
-          u(i, Dim + 1) = c.E;
         });
   }
 

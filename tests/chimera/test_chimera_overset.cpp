@@ -282,6 +282,17 @@ TEST_CASE("hole cutting by a circle, fringe layers and donors of a body grid", "
     }
     CHECK(holes > 0);
     CHECK(r[0].hole_nodes == holes);
+    // The hole list: every hole node, ascending.
+    std::vector<Index> hole_list;
+    for (Index i = 0; i < m0.node_count; ++i) {
+      if (s[i] == hole_node) {
+        hole_list.push_back(i);
+      }
+    }
+    REQUIRE(a.grids[0].hole_count == holes);
+    const auto listed = host(a.grids[0].holes);
+    CHECK(std::vector<Index>(listed.data(), listed.data() + holes) == hole_list);
+    CHECK(a.grids[1].hole_count == 0);
     CHECK(r[0].fringe_layer1 > 0);
     CHECK(r[0].fringe_layer2 > 0);
     CHECK(r[1].hole_nodes == 0);
@@ -353,6 +364,150 @@ TEST_CASE("receivers outside the donor grid are orphans, counted and listed", "[
   expect.resize(std::min<std::size_t>(expect.size(), 100));
   CHECK(r[1].orphan_nodes == expect);
   CHECK(receiver_error(a, m0, m1) > 0.0);  // orphans keep their (zero) values
+}
+
+namespace {
+
+/// A flow state of positive density and pressure from the linear fields, as conservative
+/// variables: (primitive (rho, u.., p) at node i) -> U.
+template <int Dim, class ExecSpace>
+Kokkos::View<double* [Dim + 2], typename ExecSpace::memory_space> sample_state(
+    const redyn::mesh::DeviceMesh<Dim, ExecSpace>& m, double shift) {
+  auto w = host(sample_linear(m));
+  const redyn::kernels::IdealGas gas;
+  for (Index i = 0; i < m.node_count; ++i) {
+    redyn::kernels::Primitive<Dim> q;
+    q.rho = 8.0 + shift + w(i, 0);
+    for (int k = 0; k < Dim; ++k) {
+      q.u[k] = w(i, 1 + k);
+    }
+    q.p = 9.0 - shift + w(i, Dim + 1);
+    redyn::kernels::store(w, i, redyn::kernels::to_conservative(q, gas));
+  }
+  Kokkos::View<double * [Dim + 2], typename ExecSpace::memory_space> u("test::u", m.node_count);
+  Kokkos::deep_copy(u, w);
+  return u;
+}
+
+/// couple_overset() on the current assembly against its definition: every node's primitives
+/// refreshed, interpolate_fringes(), the receivers' states from their primitives and the holes
+/// back to the step's start. Returns how many values differ in their bits (states of every
+/// node, primitives of the receivers).
+template <int Dim, class ExecSpace>
+std::size_t overset_coupling_differences(const OversetAssembly<Dim, ExecSpace>& a,
+                                         const redyn::mesh::DeviceMesh<Dim, ExecSpace>& m0,
+                                         const redyn::mesh::DeviceMesh<Dim, ExecSpace>& m1) {
+  using StateView = Kokkos::View<double * [Dim + 2], typename ExecSpace::memory_space>;
+  const redyn::kernels::IdealGas gas;
+  const redyn::mesh::DeviceMesh<Dim, ExecSpace>* meshes[2] = {&m0, &m1};
+  OversetFlowState<StateView> s[2];
+  StateView reference_u[2], reference_prim[2];
+  for (int g = 0; g < 2; ++g) {
+    const Index n = meshes[g]->node_count;
+    s[g].conservative = sample_state(*meshes[g], 0.0);
+    s[g].stage_start = sample_state(*meshes[g], 0.5);
+    s[g].primitive = StateView("test::stale_primitive", n);
+    Kokkos::deep_copy(s[g].primitive, 1e3);  // stale: the coupling must not read it
+    auto u = host(s[g].conservative);
+    auto q = Kokkos::create_mirror(Kokkos::HostSpace(), u);  // a copy, not u itself
+    for (Index i = 0; i < n; ++i) {
+      redyn::kernels::store(
+          q, i, redyn::kernels::to_primitive(redyn::kernels::load_conservative<Dim>(u, i), gas));
+    }
+    reference_prim[g] = StateView("test::primitive", n);
+    Kokkos::deep_copy(reference_prim[g], q);
+  }
+  interpolate_fringes(a, reference_prim[0], reference_prim[1]);
+  for (int g = 0; g < 2; ++g) {
+    // A copy (host() of a host View is the View itself).
+    auto u = Kokkos::create_mirror(Kokkos::HostSpace(), s[g].conservative);
+    Kokkos::deep_copy(u, s[g].conservative);
+    const auto u0 = host(s[g].stage_start);
+    const auto q = host(reference_prim[g]);
+    const auto receivers = host(a.grids[g].receivers);
+    for (Index t = 0; t < a.grids[g].receiver_count; ++t) {
+      redyn::kernels::store(u, receivers(t),
+                            redyn::kernels::to_conservative(
+                                redyn::kernels::load_primitive<Dim>(q, receivers(t)), gas));
+    }
+    const auto status = host(a.grids[g].status);
+    for (Index i = 0; i < meshes[g]->node_count; ++i) {
+      if (status(i) == hole_node) {
+        for (int v = 0; v < Dim + 2; ++v) {
+          u(i, v) = u0(i, v);
+        }
+      }
+    }
+    reference_u[g] = StateView("test::reference_u", meshes[g]->node_count);
+    Kokkos::deep_copy(reference_u[g], u);
+  }
+  couple_overset(a, s[0], s[1], gas);
+  std::size_t differences = 0;
+  const auto differ = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) != 0; };
+  for (int g = 0; g < 2; ++g) {
+    const auto u = host(s[g].conservative), r = host(reference_u[g]);
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      differences += differ(u.data()[k], r.data()[k]);
+    }
+    const auto q = host(s[g].primitive), qr = host(reference_prim[g]);
+    const auto receivers = host(a.grids[g].receivers);
+    for (Index t = 0; t < a.grids[g].receiver_count; ++t) {
+      for (int v = 0; v < Dim + 2; ++v) {
+        differences += differ(q(receivers(t), v), qr(receivers(t), v));
+      }
+    }
+  }
+  return differences;
+}
+
+}  // namespace
+
+TEST_CASE("the overset coupling gives the bits of refreshed primitives, interpolation and states",
+          "[unit]") {
+  SECTION("a circle body grid cutting a hole, before and after a rotation") {
+    const PreparedZone background =
+        prepared("rectangle(x0=-2,x1=2,y0=-2,y1=2,nx=30,ny=30,type=mixed)");
+    const PreparedZone body = redyn::mesh::prepare_zone(annulus(0.5, 1.5, 48, 8), "annulus");
+    auto m0 = device<2>(background);
+    auto m1 = device<2>(body);
+    OversetSettings settings;
+    settings.hole_offset = 0.1;
+    auto a = build_overset_assembly(background.zone, m0, {"background", {}, {}}, body.zone, m1,
+                                    {"body", {"inner"}, {"outer"}}, settings);
+    for (int step = 0; step < 2; ++step) {
+      const auto r = assemble_overset(a, m0, m1);
+      REQUIRE(r[0].hole_nodes > 0);
+      REQUIRE(r[0].receivers > 0);
+      REQUIRE(r[1].receivers > 0);
+      CHECK(overset_coupling_differences(a, m0, m1) == 0);
+      move_device_coordinates(m1, rotate_z(0.05, 0.02, -0.01));
+    }
+  }
+  SECTION("two grids overlapping by two cells: donor elements hold the other grid's receivers") {
+    const PreparedZone left = prepared("rectangle(x0=0,x1=1.1,y0=0,y1=1,nx=11,ny=10,type=mixed)");
+    const PreparedZone right = prepared("rectangle(x0=0.9,x1=2,y0=0,y1=1,nx=11,ny=11)");
+    auto m0 = device<2>(left);
+    auto m1 = device<2>(right);
+    auto a = build_overset_assembly(left.zone, m0, {"left", {}, {"xmax"}}, right.zone, m1,
+                                    {"right", {}, {"xmin"}});
+    const auto r = assemble_overset(a, m0, m1);
+    REQUIRE(r[0].receivers > 0);
+    REQUIRE(r[1].receivers > 0);
+    CHECK(overset_coupling_differences(a, m0, m1) == 0);
+  }
+  SECTION("receivers with orphans, in 3-D") {
+    const PreparedZone donor = prepared("box(nx=5,ny=5,nz=5,type=mixed)");
+    const PreparedZone receiver =
+        prepared("box(x0=0.55,x1=1.55,y0=0.25,y1=1.25,z0=0.1,z1=1.1,nx=5,ny=5,nz=5,type=mixed)");
+    auto m0 = device<3>(donor);
+    auto m1 = device<3>(receiver);
+    auto a = build_overset_assembly(donor.zone, m0, {"donor", {}, {}}, receiver.zone, m1,
+                                    {"receiver", {}, patch_names(receiver)});
+    const auto r = assemble_overset(a, m0, m1);
+    REQUIRE(r[1].orphans > 0);
+    REQUIRE(r[1].receivers > r[1].orphans);
+    CHECK(overset_coupling_differences(a, m0, m1) == 0);
+  }
 }
 
 namespace {
