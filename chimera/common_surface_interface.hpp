@@ -117,9 +117,9 @@ CommonSurfaceInterface<Dim, ExecSpace> build_common_surface_interface(
 ///        into interface.last, which it returns: one deterministic reduction and a host copy.
 template <int Dim, class ExecSpace>
 InterfaceReport interface_coverage(CommonSurfaceInterface<Dim, ExecSpace>& c) {
-  const auto a = c.side_a;
-  const auto b = c.side_b;
-  const auto o = c.overlap;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
+  const auto o = compat::untracked_copy(c.overlap);
   const Index na = a.entry_count;
   const auto sums = c.coverage(
       "chimera::interface_coverage", 0, na + b.entry_count,

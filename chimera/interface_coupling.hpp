@@ -226,8 +226,8 @@ std::array<double, Dim + 2> interface_totals(const CommonSurfaceInterface<Dim, E
                                              const StateView& w_a, const VolumeView& vb,
                                              const StateView& w_b) {
   constexpr int nvar = Dim + 2;
-  const auto a = c.side_a;
-  const auto b = c.side_b;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
   const Index na = a.entry_count;
   return c.totals(
       label, 0, na + b.entry_count, KOKKOS_LAMBDA(const Index e, double(&out)[nvar]) {
@@ -250,9 +250,9 @@ InterfaceReport couple_interface_states(
     const PartnerGradients<Dim, ExecSpace>* gradients, bool measure) {
   compat::ScopedRegion region(REDYN_LABEL("chimera::couple_interface"));
   constexpr int nvar = Dim + 2;
-  const auto a = c.side_a;
-  const auto b = c.side_b;
-  const auto o = c.overlap;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
+  const auto o = compat::untracked_copy(c.overlap);
   const auto va = mesh_a.dual_volumes;
   const auto vb = mesh_b.dual_volumes;
   const auto state_a = c.state_a;

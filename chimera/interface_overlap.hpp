@@ -367,11 +367,13 @@ struct OverlapOffsetsScan {
 ///        placement fills side B's lists, and side B's sort closes the update.
 template <int Dim, class ExecSpace>
 bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
-                               const InterfaceSide<Dim, ExecSpace>& a,
-                               const InterfaceSide<Dim, ExecSpace>& b,
+                               const InterfaceSide<Dim, ExecSpace>& side_a,
+                               const InterfaceSide<Dim, ExecSpace>& side_b,
                                const ItemBins<Dim, ExecSpace>& bins_b,
                                const OverlapSettings& settings) {
-  const ItemBins<Dim, ExecSpace> bins = bins_b;
+  const auto a = compat::untracked_copy(side_a);
+  const auto b = compat::untracked_copy(side_b);
+  const auto bins = compat::untracked_copy(bins_b);
   const OverlapSettings s = settings;
   const Index np = a.piece_count;
   const Index nb = b.entry_count;
@@ -382,11 +384,11 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     // The one overlap pass: every candidate pair evaluated once, the overlaps staged per piece,
     // and counted per side-B entry for side B's counting sort (integer atomics:
     // order-independent).
-    const auto offsets = overlap.piece_offsets;
-    const auto count_b = overlap.count_b;
-    const auto stage_piece_b = overlap.stage_piece_b;
-    const auto stage_area = overlap.stage_area;
-    const auto stage_centroid = overlap.stage_centroid;
+    const auto offsets = compat::untracked_copy(overlap.piece_offsets);
+    const auto count_b = compat::untracked_copy(overlap.count_b);
+    const auto stage_piece_b = compat::untracked_copy(overlap.stage_piece_b);
+    const auto stage_area = compat::untracked_copy(overlap.stage_area);
+    const auto stage_centroid = compat::untracked_copy(overlap.stage_centroid);
     const Index slots = overlap.stage_capacity;
     kernels::small_parallel_for<ExecSpace>(
         REDYN_LABEL("chimera::overlap_pieces"), np, KOKKOS_LAMBDA(const Index p) {
@@ -433,7 +435,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
     grew = true;
   }
   overlap.sub_face_count = total;
-  const InterfaceOverlap<Dim, ExecSpace> o = overlap;
+  const auto o = compat::untracked_copy(overlap);
   if (!staged) {
     // Some piece had more overlaps than staging slots: fill in place, evaluating the
     // candidates again in the same order (rare: the staging then grows for the next update).
@@ -510,6 +512,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
           m = m > n ? m : n;
         },
         Kokkos::Max<Index>(largest));
+    // (o's staging Views, untracked, are released here: nothing below reads them.)
     detail::allocate_staging(
         overlap, np,
         static_cast<Index>(settings.capacity_factor * static_cast<double>(largest)) + 1);

@@ -122,17 +122,17 @@ template <int Dim, class ExecSpace, class CoordinateView>
 ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
                                                 const CoordinateView& x) {
   constexpr int nv = InterfaceSide<Dim, ExecSpace>::piece_vertices;
-  const auto face_nodes = side.face_nodes;
-  const auto face_size = side.face_size;
-  const auto piece_face = side.piece_face;
-  const auto piece_corner = side.piece_corner;
-  const auto polygon = side.piece_polygon;
-  const auto area_vector = side.piece_area_vector;
-  const auto area = side.piece_area;
-  const auto centroid = side.piece_centroid;
-  const auto half_extent = side.piece_half_extent;
-  const auto offsets = side.entry_piece_offsets;
-  const auto measure = side.entry_measure;
+  const auto face_nodes = compat::untracked_copy(side.face_nodes);
+  const auto face_size = compat::untracked_copy(side.face_size);
+  const auto piece_face = compat::untracked_copy(side.piece_face);
+  const auto piece_corner = compat::untracked_copy(side.piece_corner);
+  const auto polygon = compat::untracked_copy(side.piece_polygon);
+  const auto area_vector = compat::untracked_copy(side.piece_area_vector);
+  const auto area = compat::untracked_copy(side.piece_area);
+  const auto centroid = compat::untracked_copy(side.piece_centroid);
+  const auto half_extent = compat::untracked_copy(side.piece_half_extent);
+  const auto offsets = compat::untracked_copy(side.entry_piece_offsets);
+  const auto measure = compat::untracked_copy(side.entry_measure);
   ItemExtents<Dim> extents;
   kernels::small_parallel_reduce<ExecSpace>(
       REDYN_LABEL("chimera::interface_side_geometry"), side.entry_count,

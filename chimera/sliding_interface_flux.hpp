@@ -34,7 +34,7 @@ struct RigidFaceMotion {
 template <int Dim, class ExecSpace, class SpeedView>
 void compute_sub_face_speeds(const CommonSurfaceInterface<Dim, ExecSpace>& c,
                              const RigidFaceMotion& motion, const SpeedView& face_speed) {
-  const auto o = c.overlap;
+  const auto o = compat::untracked_copy(c.overlap);
   const RigidFaceMotion m = motion;
   kernels::small_parallel_for<ExecSpace>(
       REDYN_LABEL("chimera::sub_face_speeds"), o.sub_face_count, KOKKOS_LAMBDA(const Index s) {
@@ -62,9 +62,9 @@ void launch_sub_face_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& c,
                             const PrimitiveView& prim_a, const PrimitiveView& prim_b,
                             const Flux& flux, const kernels::IdealGas& gas,
                             const SpeedView& face_speed) {
-  const auto a = c.side_a;
-  const auto b = c.side_b;
-  const auto o = c.overlap;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
+  const auto o = compat::untracked_copy(c.overlap);
   const auto f = c.sub_flux;
   const kernels::IdealGas g = gas;
   kernels::small_simd_parallel_for<ExecSpace>(
@@ -156,9 +156,9 @@ void add_sliding_interface_fluxes(const CommonSurfaceInterface<Dim, ExecSpace>& 
                                   const ResidualView& residual_b) {
   compat::ScopedRegion region(REDYN_LABEL("chimera::sliding_interface_fluxes"));
   detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
-  const auto a = c.side_a;
-  const auto b = c.side_b;
-  const auto o = c.overlap;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
+  const auto o = compat::untracked_copy(c.overlap);
   const auto f = c.sub_flux;
   const Index na = a.entry_count;
   kernels::small_parallel_for<ExecSpace>(
@@ -341,9 +341,9 @@ std::array<double, Dim + 2> add_conservative_interface_fluxes(
     const ResidualView& residual_a, const ResidualView& residual_b, bool measure = true) {
   compat::ScopedRegion region(REDYN_LABEL("chimera::conservative_interface_fluxes"));
   detail::compute_sub_face_fluxes(c, prim_a, prim_b, flux, gas, face_speed);
-  const auto a = c.side_a;
-  const auto b = c.side_b;
-  const auto o = c.overlap;
+  const auto a = compat::untracked_copy(c.side_a);
+  const auto b = compat::untracked_copy(c.side_b);
+  const auto o = compat::untracked_copy(c.overlap);
   const auto f = c.sub_flux;
   const Index na = a.entry_count;
   const detail::EntryClosureFlux<Dim, ExecSpace, PrimitiveView, SpeedView, ResidualView> closure(

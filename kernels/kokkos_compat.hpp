@@ -89,4 +89,20 @@ class ScopedRegion {
   ScopedRegion& operator=(const ScopedRegion&) = delete;
 };
 
+/// \brief A copy of `value` (a View, or a struct of Views such as a Chimera interface side)
+///        whose Views do not count references, nor do copies made from it. A kernel's lambda
+///        copies every View it captures, and a counted copy costs an atomic increment and
+///        decrement of the allocation's count on the host: for the ~10 short kernels of a
+///        Chimera update, which capture whole structs of 10-20 Views each, that was about a
+///        sixth of their time. The copy must not outlive the Views it copies (take it for the
+///        duration of one function). Kokkos' own dispatch copies functors this way (through
+///        Impl::SharedAllocationRecord's tracking switch, the same in Kokkos 3.4 to 4.x).
+template <class T>
+T untracked_copy(const T& value) {
+  Kokkos::Impl::SharedAllocationRecord<void, void>::tracking_disable();
+  T copy(value);
+  Kokkos::Impl::SharedAllocationRecord<void, void>::tracking_enable();
+  return copy;
+}
+
 }  // namespace redyn::compat
