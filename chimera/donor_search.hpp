@@ -29,17 +29,18 @@ namespace detail {
 /// One pass of the donor search: the walk for every receiver (bins_pass false; failures are
 /// marked pending) or the bin search for the pending ones.
 template <int Dim, class ExecSpace, class CoordinateView>
-void donor_search_pass(const OversetGrid<Dim, ExecSpace>& r, const CoordinateView& xr,
-                       const OversetGrid<Dim, ExecSpace>& d, const CoordinateView& xd,
+void donor_search_pass(const OversetGrid<Dim, ExecSpace>& receiver, const CoordinateView& xr,
+                       const OversetGrid<Dim, ExecSpace>& donor, const CoordinateView& xd,
                        const OversetSettings& settings, const bool bins_pass) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  const auto r = compat::untracked_copy(receiver);
+  const auto d = compat::untracked_copy(donor);
   const double tol = settings.inside_tolerance;
   const int max_steps = settings.max_walk_steps;
   const bool fringe_donors = settings.allow_fringe_donors;
   const auto counts = r.counts;
-  Kokkos::parallel_for(
+  kernels::small_parallel_for<ExecSpace>(
       bins_pass ? REDYN_LABEL("chimera::donor_bin_search") : REDYN_LABEL("chimera::donor_walk"),
-      Policy(0, r.receiver_count), KOKKOS_LAMBDA(const Index t) {
+      r.receiver_count, KOKKOS_LAMBDA(const Index t) {
         if (bins_pass && r.donor_kind(t) != pending_donor) {
           return;
         }
@@ -161,8 +162,7 @@ template <int Dim, class ExecSpace, class CoordinateView>
 std::array<Index, 3> search_donors(OversetGrid<Dim, ExecSpace>& receiver, const CoordinateView& xr,
                                    OversetGrid<Dim, ExecSpace>& donor, const CoordinateView& xd,
                                    const OversetSettings& settings) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
-  const OversetGrid<Dim, ExecSpace> r = receiver;
+  const auto r = compat::untracked_copy(receiver);
   const auto counts = r.counts;
   kernels::fill_view<ExecSpace>(REDYN_LABEL("chimera::donor_counts_zero"), counts, Index(0));
   if (r.receiver_count == 0) {
@@ -181,8 +181,8 @@ std::array<Index, 3> search_donors(OversetGrid<Dim, ExecSpace>& receiver, const 
   }
   const auto orphans = r.orphans;
   const Index nr = r.receiver_count;
-  Kokkos::parallel_scan(
-      REDYN_LABEL("chimera::list_orphans"), Policy(0, nr),
+  kernels::small_parallel_scan<ExecSpace>(
+      REDYN_LABEL("chimera::list_orphans"), nr,
       KOKKOS_LAMBDA(const Index t, Index& slot, const bool final) {
         const bool orphan = r.donor_element(t) < 0;
         if (final && orphan) {

@@ -188,16 +188,17 @@ struct FlowReceivers {
 
 /// The receivers of grid g: sum_k w_k donors(n_k) into receivers(node), in donor order.
 template <int Dim, class ExecSpace, class Donors, class Receivers>
-void interpolate_fringe(const OversetGrid<Dim, ExecSpace>& g, const Donors& donors,
-                        const Receivers& receive) {
+void interpolate_fringe(const OversetGrid<Dim, ExecSpace>& g, const Donors& donor_values,
+                        const Receivers& receiver_values) {
   constexpr int nvar = Dim + 2;
-  const auto receivers = g.receivers;
-  const auto donor = g.donor_element;
-  const auto nodes = g.donor_nodes;
-  const auto weights = g.donor_weights;
-  Kokkos::parallel_for(
-      REDYN_LABEL("chimera::interpolate_fringe"),
-      Kokkos::RangePolicy<ExecSpace>(0, g.receiver_count), KOKKOS_LAMBDA(const Index t) {
+  const auto receivers = compat::untracked_copy(g.receivers);
+  const auto donor = compat::untracked_copy(g.donor_element);
+  const auto nodes = compat::untracked_copy(g.donor_nodes);
+  const auto weights = compat::untracked_copy(g.donor_weights);
+  const auto donors = compat::untracked_copy(donor_values);
+  const auto receive = compat::untracked_copy(receiver_values);
+  kernels::small_parallel_for<ExecSpace>(
+      REDYN_LABEL("chimera::interpolate_fringe"), g.receiver_count, KOKKOS_LAMBDA(const Index t) {
         if (donor(t) < 0) {
           receive.orphan(receivers(t));
           return;
@@ -262,12 +263,11 @@ void couple_overset(const OversetAssembly<Dim, ExecSpace>& a, const OversetFlowS
     if (a.grids[g].hole_count == 0) {
       continue;
     }
-    const auto holes = a.grids[g].holes;
-    const auto u = s.conservative;
-    const auto u0 = s.stage_start;
-    Kokkos::parallel_for(
-        REDYN_LABEL("chimera::hole_states"),
-        Kokkos::RangePolicy<ExecSpace>(0, a.grids[g].hole_count), KOKKOS_LAMBDA(const Index t) {
+    const auto holes = compat::untracked_copy(a.grids[g].holes);
+    const auto u = compat::untracked_copy(s.conservative);
+    const auto u0 = compat::untracked_copy(s.stage_start);
+    kernels::small_parallel_for<ExecSpace>(
+        REDYN_LABEL("chimera::hole_states"), a.grids[g].hole_count, KOKKOS_LAMBDA(const Index t) {
           const Index n = holes(t);
           for (int v = 0; v < Dim + 2; ++v) {
             u(n, v) = u0(n, v);
