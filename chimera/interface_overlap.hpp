@@ -60,12 +60,19 @@ struct OverlapSettings {
 
 namespace detail {
 /// Side-A piece p's data that every candidate q of one query needs: computed once per query
-/// instead of once per candidate (the same expressions, so the same bits).
+/// instead of once per candidate (the same expressions, so the same bits). The measure is
+/// taken along p's line (2-D: origin p0, unit tangent t) or in its plane (3-D: frame e1, e2
+/// about its centroid, p's polygon there as the clipper; has_frame false for a degenerate
+/// first side, which overlaps nothing).
 template <int Dim>
 struct PieceQuery {
   Index p = 0;
   double lp = 0.0;
   Point<Dim> np, cp;
+  Point<Dim> origin, tangent;  ///< 2-D
+  Point<Dim> e1, e2;           ///< 3-D
+  Polygon clipper;             ///< 3-D
+  bool has_frame = true;
 };
 
 template <int Dim, class SideA>
@@ -74,8 +81,40 @@ KOKKOS_INLINE_FUNCTION PieceQuery<Dim> piece_query(const SideA& a, Index p) {
   pq.p = p;
   pq.lp = a.piece_area(p);
   for (int k = 0; k < Dim; ++k) {
-    pq.np[k] = a.piece_area_vector(p, k) / pq.lp;
+    pq.np[k] = a.piece_unit_normal(p, k);
     pq.cp[k] = a.piece_centroid(p, k);
+  }
+  if constexpr (Dim == 2) {
+    Point<2> p1;
+    for (int k = 0; k < 2; ++k) {
+      pq.origin[k] = a.piece_polygon(p, 0, k);
+      p1[k] = a.piece_polygon(p, 1, k);
+    }
+    pq.tangent = (1.0 / pq.lp) * (p1 - pq.origin);
+  } else {
+    Point<3> v[4];
+    for (int l = 0; l < 4; ++l) {
+      for (int k = 0; k < 3; ++k) {
+        v[l][k] = a.piece_polygon(p, l, k);
+      }
+    }
+    Point<3> d = v[1] - v[0];
+    d = d - dot(d, pq.np) * pq.np;
+    const double dl = norm(d);
+    pq.has_frame = dl > 0.0;
+    if (!pq.has_frame) {
+      return pq;
+    }
+    pq.e1 = (1.0 / dl) * d;
+    pq.e2 = cross(pq.np, pq.e1);
+    pq.clipper.size = 4;
+    for (int l = 0; l < 4; ++l) {
+      pq.clipper.x[l][0] = dot(v[l] - pq.cp, pq.e1);
+      pq.clipper.x[l][1] = dot(v[l] - pq.cp, pq.e2);
+    }
+    if (signed_area(pq.clipper) < 0.0) {
+      reverse(pq.clipper);
+    }
   }
   return pq;
 }
@@ -111,7 +150,7 @@ KOKKOS_FORCEINLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, c
   }
   Point<Dim> nq;
   for (int k = 0; k < Dim; ++k) {
-    nq[k] = b.piece_area_vector(q, k) / lq;
+    nq[k] = b.piece_unit_normal(q, k);
   }
   if (s.normal_sign * dot(np, nq) < s.min_normal_opposition) {
     return 0.0;
@@ -120,14 +159,13 @@ KOKKOS_FORCEINLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, c
     return 0.0;
   }
   if constexpr (Dim == 2) {
-    Point<2> p0, p1, q0, q1;
+    const Point<2>& p0 = pq.origin;
+    const Point<2>& t = pq.tangent;
+    Point<2> q0, q1;
     for (int k = 0; k < 2; ++k) {
-      p0[k] = a.piece_polygon(p, 0, k);
-      p1[k] = a.piece_polygon(p, 1, k);
       q0[k] = b.piece_polygon(q, 0, k);
       q1[k] = b.piece_polygon(q, 1, k);
     }
-    const Point<2> t = (1.0 / lp) * (p1 - p0);
     double middle = 0.0;
     const double overlap = interval_overlap(0.0, lp, dot(q0 - p0, t), dot(q1 - p0, t), middle);
     if (!(overlap > s.min_relative_overlap * lp)) {
@@ -136,40 +174,25 @@ KOKKOS_FORCEINLINE_FUNCTION double piece_overlap_of(const PieceQuery<Dim>& pq, c
     centroid = p0 + middle * t;
     return overlap;
   } else {
-    Point<3> v[4];
-    for (int l = 0; l < 4; ++l) {
-      for (int k = 0; k < 3; ++k) {
-        v[l][k] = a.piece_polygon(p, l, k);
-      }
-    }
-    Point<3> d = v[1] - v[0];
-    d = d - dot(d, np) * np;
-    const double dl = norm(d);
-    if (!(dl > 0.0)) {
+    if (!pq.has_frame) {
       return 0.0;
     }
-    const Point<3> e1 = (1.0 / dl) * d;
-    const Point<3> e2 = cross(np, e1);
-    Polygon clipper, subject;
-    clipper.size = 4;
+    const Point<3>& e1 = pq.e1;
+    const Point<3>& e2 = pq.e2;
+    Polygon subject;
     subject.size = 4;
     for (int l = 0; l < 4; ++l) {
       Point<3> w;
       for (int k = 0; k < 3; ++k) {
         w[k] = b.piece_polygon(q, l, k);
       }
-      clipper.x[l][0] = dot(v[l] - cp, e1);
-      clipper.x[l][1] = dot(v[l] - cp, e2);
       subject.x[l][0] = dot(w - cp, e1);
       subject.x[l][1] = dot(w - cp, e2);
-    }
-    if (signed_area(clipper) < 0.0) {
-      reverse(clipper);
     }
     if (signed_area(subject) < 0.0) {
       reverse(subject);
     }
-    const Polygon common = clip_polygon(subject, clipper);
+    const Polygon common = clip_polygon(subject, pq.clipper);
     const double overlap = signed_area(common);
     if (!(overlap > s.min_relative_overlap * lp)) {
       return 0.0;
@@ -188,8 +211,7 @@ KOKKOS_INLINE_FUNCTION void piece_query_box(const SideA& a, Index p, const Overl
   const double size = Dim == 2 ? a.piece_area(p) : compat::sqrt(a.piece_area(p));
   for (int k = 0; k < Dim; ++k) {
     const double w =
-        a.piece_half_extent(p, k) +
-        s.gap_tolerance * size * compat::abs(a.piece_area_vector(p, k) / a.piece_area(p));
+        a.piece_half_extent(p, k) + s.gap_tolerance * size * compat::abs(a.piece_unit_normal(p, k));
     lo[k] = a.piece_centroid(p, k) - w;
     hi[k] = a.piece_centroid(p, k) + w;
   }

@@ -40,6 +40,8 @@ struct InterfaceSide {
   /// Outward (out of this side's grid) area vector, its length, centroid, half extent.
   View<double* [Dim]> piece_area_vector;
   View<double*> piece_area;
+  /// piece_area_vector / piece_area (read by every overlap test, so divided once per motion).
+  View<double* [Dim]> piece_unit_normal;
   View<double* [Dim]> piece_centroid;
   View<double* [Dim]> piece_half_extent;
   /// l_i: sum of the entry's piece areas (length in 2-D, area in 3-D).
@@ -105,6 +107,7 @@ InterfaceSide<Dim, ExecSpace> make_interface_side(const InterfaceTopology& t,
   s.piece_polygon = decltype(s.piece_polygon)(label + "::piece_polygon", np);
   s.piece_area_vector = decltype(s.piece_area_vector)(label + "::piece_area_vector", np);
   s.piece_area = decltype(s.piece_area)(label + "::piece_area", np);
+  s.piece_unit_normal = decltype(s.piece_unit_normal)(label + "::piece_unit_normal", np);
   s.piece_centroid = decltype(s.piece_centroid)(label + "::piece_centroid", np);
   s.piece_half_extent = decltype(s.piece_half_extent)(label + "::piece_half_extent", np);
   s.entry_measure = decltype(s.entry_measure)(label + "::entry_measure", t.entry_nodes.size());
@@ -129,6 +132,7 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
   const auto polygon = compat::untracked_copy(side.piece_polygon);
   const auto area_vector = compat::untracked_copy(side.piece_area_vector);
   const auto area = compat::untracked_copy(side.piece_area);
+  const auto unit_normal = compat::untracked_copy(side.piece_unit_normal);
   const auto centroid = compat::untracked_copy(side.piece_centroid);
   const auto half_extent = compat::untracked_copy(side.piece_half_extent);
   const auto offsets = compat::untracked_copy(side.entry_piece_offsets);
@@ -175,6 +179,9 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
             piece_area = norm(a);
           }
           area(p) = piece_area;
+          for (int d = 0; d < Dim; ++d) {
+            unit_normal(p, d) = area_vector(p, d) / piece_area;
+          }
           Point<Dim> c = zero_point<Dim>();
           for (int l = 0; l < nv; ++l) {
             c = c + v[l];
