@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -28,10 +30,26 @@ FlowCase grid_case(const FlowCase& c, std::size_t grid);
 /// \brief Index of the grid named `name`; throws naming the case file and `where` otherwise.
 std::size_t grid_index(const FlowCase& c, const std::string& name, const std::string& where);
 
+/// \brief Where a rigid transform puts the grids that follow it (ChimeraFlow::GridPlacement):
+///        its rotation row by row, translation and mesh reference point, which fix every
+///        coordinate.
+inline std::array<double, 15> grid_placement(const RigidTransform& t) {
+  std::array<double, 15> p{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) p[3 * r + c] = t.rotation(r, c);
+    p[9 + r] = t.translation[r];
+    p[12 + r] = t.mesh_reference[r];
+  }
+  return p;
+}
+
 template <int Dim, class ExecSpace, class Flux>
 class ChimeraFlow {
  public:
   using Solver = FlowSolver<Dim, ExecSpace, Flux>;
+  /// Where the moving grids are: the rotation (row by row), translation and mesh reference
+  /// point of the rigid transform they all follow (grid_placement()).
+  using GridPlacement = std::array<double, 15>;
   static constexpr int nvar = Dim + 2;
   using Memory = typename ExecSpace::memory_space;
 
@@ -48,9 +66,11 @@ class ChimeraFlow {
       chimera::OverlapSettings o;
       o.gap_tolerance = s.gap_tolerance;
       o.min_normal_opposition = s.min_normal_opposition;
-      m_interfaces.push_back(chimera::build_common_surface_interface<Dim, ExecSpace>(
-          s.name, zones[a].zone, m_solvers[a]->device_mesh(), s.patch_a, zones[b].zone,
-          m_solvers[b]->device_mesh(), s.patch_b, o));
+      for (auto* slots : {&m_interfaces, &m_spare_interfaces}) {
+        slots->push_back(chimera::build_common_surface_interface<Dim, ExecSpace>(
+            s.name, zones[a].zone, m_solvers[a]->device_mesh(), s.patch_a, zones[b].zone,
+            m_solvers[b]->device_mesh(), s.patch_b, o));
+      }
       m_sides.push_back({a, b});
       m_conservative.push_back(s.coupling == InterfaceSettings::Coupling::Conservative);
       m_partner_states.push_back(s.partner_states == InterfaceSettings::PartnerStates::Gradient
@@ -127,8 +147,17 @@ class ChimeraFlow {
   std::size_t interface_grid_a(std::size_t i) const { return m_sides[i][0]; }
 
   /// \brief After the grids moved: interface overlaps and the overset assembly (hole cut,
-  ///        fringes, donors) for the current coordinates.
-  void update_geometry() {
+  ///        fringes, donors) for the current coordinates. `placement`: where the moving grids
+  ///        now are (grid_placement() of the body's transform, which they all follow; null:
+  ///        unknown). Each interface keeps the overlap of the placement before as a spare:
+  ///        when the grids return to it, the two swap instead of computing again. SSP-RK3
+  ///        puts a prescribed motion's grids at t0 + dt twice a step (its second stage and the
+  ///        step's end), so one overlap update in three is a swap. The same coordinates give
+  ///        the same overlap, so the bits do not change.
+  void update_geometry(const GridPlacement* placement = nullptr) {
+    const bool returned =
+        placement != nullptr && m_spare_placement_known &&
+        std::memcmp(placement->data(), m_spare_placement.data(), sizeof(GridPlacement)) == 0;
     for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
       const Solver& a = *m_solvers[m_sides[i][0]];
       const Solver& b = *m_solvers[m_sides[i][1]];
@@ -140,9 +169,23 @@ class ChimeraFlow {
       what.side_a_moved = a.grid_moving();
       what.side_b_moved = b.grid_moving();
       what.coverage = false;
-      m_interface_reports[i] = chimera::update_interface_overlap(
-          m_interfaces[i], a.device_mesh().coordinates, b.device_mesh().coordinates, what);
+      if (what.side_a_moved || what.side_b_moved) {
+        std::swap(m_interfaces[i], m_spare_interfaces[i]);
+      }
+      if (returned && (what.side_a_moved || what.side_b_moved)) {
+        m_interfaces[i].last.reallocated = false;
+        m_interface_reports[i] = m_interfaces[i].last;
+      } else {
+        m_interface_reports[i] = chimera::update_interface_overlap(
+            m_interfaces[i], a.device_mesh().coordinates, b.device_mesh().coordinates, what);
+      }
       m_coverage_current[i] = false;
+    }
+    std::swap(m_placement, m_spare_placement);
+    std::swap(m_placement_known, m_spare_placement_known);
+    if (!returned) {
+      m_placement_known = placement != nullptr;
+      if (placement != nullptr) m_placement = *placement;
     }
     if (m_overset) {
       const auto reports =
@@ -428,6 +471,10 @@ class ChimeraFlow {
   std::vector<std::unique_ptr<Solver>> m_solvers;
   std::vector<Scratch> m_scratch;  ///< per grid, node-indexed (interface entries only used)
   std::vector<chimera::CommonSurfaceInterface<Dim, ExecSpace>> m_interfaces;
+  /// The interfaces at the placement before (update_geometry()), and the two placements.
+  std::vector<chimera::CommonSurfaceInterface<Dim, ExecSpace>> m_spare_interfaces;
+  GridPlacement m_placement{}, m_spare_placement{};
+  bool m_placement_known = false, m_spare_placement_known = false;
   std::vector<std::array<std::size_t, 2>> m_sides;
   std::vector<bool> m_conservative;
   std::vector<chimera::PartnerStates> m_partner_states;

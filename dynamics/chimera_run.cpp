@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -118,7 +119,8 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       Kokkos::fence();
     });
     timed(chimera_seconds, [&] {
-      flow.update_geometry();
+      const auto placement = grid_placement(t);
+      flow.update_geometry(&placement);
       chimera::RigidFaceMotion m;
       for (int k = 0; k < 3; ++k) {
         m.velocity[k] = t.velocity[k];

@@ -5,6 +5,9 @@ redyn_add_test(NAME test_implicit_smoother SOURCES test_implicit_smoother.cpp LA
 redyn_add_test(NAME test_no_allocation SOURCES test_no_allocation.cpp LABELS unit
   LINK redyn::dynamics redyn_case_config)
 target_compile_definitions(test_no_allocation PRIVATE REDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+redyn_add_test(NAME test_chimera_placement SOURCES test_chimera_placement.cpp LABELS unit
+  LINK redyn::dynamics redyn_case_config)
+target_compile_definitions(test_chimera_placement PRIVATE REDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Derivative extraction: harmonic analysis, forced and free oscillations, Theodorsen reference.
 foreach(t test_harmonic_analysis test_forced_oscillation test_periodicity_monitor test_end_time
           test_free_flight_identification

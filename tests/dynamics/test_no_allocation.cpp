@@ -119,22 +119,27 @@ TEST_CASE("a Chimera step on turning grids allocates nothing after the first", "
     constexpr double coefficients[3][3] = {
         {0.0, 1.0, 1.0}, {0.75, 0.25, 0.25}, {1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0}};
     double angle = 0.0;
+    // The grid moves as in an RK3 step: to its end, its middle, and back to its end (where the
+    // interfaces swap in the overlaps of that placement instead of computing them).
+    const auto move = [&](double to) {
+      dynamics::RigidTransform t;
+      t.rotation = Eigen::AngleAxisd(to, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      t.translation = t.mesh_reference = Eigen::Vector3d(centre, centre, 0.0);
+      t.angular_velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
+      flow.grid(0).move_grid(t);
+      const auto placement = dynamics::grid_placement(t);
+      flow.update_geometry(&placement);
+      chimera::RigidFaceMotion m;
+      m.omega[2] = 0.1;
+      m.centre[0] = m.centre[1] = centre;
+      for (std::size_t i = 0; i < flow.interface_count(); ++i) flow.set_interface_motion(i, m);
+    };
     const long n = allocations_of([&] {
       flow.reset_defects();
       flow.measure_conservation(true);
       for (std::size_t g = 0; g < 2; ++g) flow.grid(g).start_step();
       for (int s = 0; s < 3; ++s) {
-        angle += 0.002;
-        dynamics::RigidTransform t;
-        t.rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        t.translation = t.mesh_reference = Eigen::Vector3d(centre, centre, 0.0);
-        t.angular_velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
-        flow.grid(0).move_grid(t);
-        flow.update_geometry();
-        chimera::RigidFaceMotion m;
-        m.omega[2] = 0.1;
-        m.centre[0] = m.centre[1] = centre;
-        for (std::size_t i = 0; i < flow.interface_count(); ++i) flow.set_interface_motion(i, m);
+        if (s > 0) move(angle + (s == 1 ? 0.006 : 0.003));
         for (std::size_t g = 0; g < 2; ++g) flow.grid(g).evaluate_residual(0.8, s == 0);
         flow.add_interface_fluxes();
         for (std::size_t g = 0; g < 2; ++g) {
@@ -143,6 +148,8 @@ TEST_CASE("a Chimera step on turning grids allocates nothing after the first", "
         }
         flow.couple();
       }
+      angle += 0.006;
+      move(angle);
       for (std::size_t g = 0; g < 2; ++g) (void)flow.grid(g).end_step(1e-3);
       (void)flow.report();
     });
