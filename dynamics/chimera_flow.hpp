@@ -94,10 +94,12 @@ class ChimeraFlow {
         grids[k] = {o.grids[k].grid, o.grids[k].wall, o.grids[k].outer};
       }
       const std::size_t g0 = m_overset_grids[0], g1 = m_overset_grids[1];
-      m_overset = std::make_unique<chimera::OversetAssembly<Dim, ExecSpace>>(
-          chimera::build_overset_assembly(zones[g0].zone, m_solvers[g0]->device_mesh(), grids[0],
-                                          zones[g1].zone, m_solvers[g1]->device_mesh(), grids[1],
-                                          settings));
+      for (auto* slot : {&m_overset, &m_spare_overset}) {
+        *slot = std::make_unique<chimera::OversetAssembly<Dim, ExecSpace>>(
+            chimera::build_overset_assembly(zones[g0].zone, m_solvers[g0]->device_mesh(), grids[0],
+                                            zones[g1].zone, m_solvers[g1]->device_mesh(), grids[1],
+                                            settings));
+      }
       for (int k = 0; k < 2; ++k) {
         m_solvers[m_overset_grids[k]]->set_blanking(m_overset->grids[k].status);
       }
@@ -149,8 +151,9 @@ class ChimeraFlow {
   /// \brief After the grids moved: interface overlaps and the overset assembly (hole cut,
   ///        fringes, donors) for the current coordinates. `placement`: where the moving grids
   ///        now are (grid_placement() of the body's transform, which they all follow; null:
-  ///        unknown). Each interface keeps the overlap of the placement before as a spare:
-  ///        when the grids return to it, the two swap instead of computing again. SSP-RK3
+  ///        unknown). Each interface keeps the overlap of the placement before as a spare, and
+  ///        the overset pair its assembly: when the grids return to it, the two swap instead of
+  ///        computing again. SSP-RK3
   ///        puts a prescribed motion's grids at t0 + dt twice a step (its second stage and the
   ///        step's end), so one overlap update in three is a swap. The same coordinates give
   ///        the same overlap, so the bits do not change.
@@ -188,12 +191,34 @@ class ChimeraFlow {
       if (placement != nullptr) m_placement = *placement;
     }
     if (m_overset) {
-      const auto reports =
-          chimera::assemble_overset(*m_overset, m_solvers[m_overset_grids[0]]->device_mesh(),
-                                    m_solvers[m_overset_grids[1]]->device_mesh());
-      m_overset_reports.assign(reports.begin(), reports.end());
       const Solver& a = *m_solvers[m_overset_grids[0]];
       const Solver& b = *m_solvers[m_overset_grids[1]];
+      // The assembly of the placement before is the spare, as for the interfaces. A shared
+      // wall's overlap is not kept: with one, the assembly is computed every time.
+      const bool moving = a.grid_moving() || b.grid_moving();
+      const bool cached = moving && m_shared_walls.empty();
+      if (cached) {
+        std::swap(m_overset, m_spare_overset);
+        std::swap(m_overset_reports, m_spare_overset_reports);
+        for (int k = 0; k < 2; ++k) {
+          m_solvers[m_overset_grids[k]]->set_blanking(m_overset->grids[k].status);
+        }
+      }
+      if (!(cached && returned)) {
+        if (cached) {
+          // The donor walks start from the last search's donors, as without the spare.
+          for (int k = 0; k < 2; ++k) {
+            const auto from = m_spare_overset->grids[k].previous_donor;
+            const auto to = m_overset->grids[k].previous_donor;
+            kernels::small_parallel_for<ExecSpace>(
+                REDYN_LABEL("chimera::previous_donors"), static_cast<Index>(to.extent(0)),
+                KOKKOS_LAMBDA(const Index i) { to(i) = from(i); });
+          }
+        }
+        const auto reports =
+            chimera::assemble_overset(*m_overset, a.device_mesh(), b.device_mesh());
+        m_overset_reports.assign(reports.begin(), reports.end());
+      }
       if (!m_shared_walls.empty() && (a.grid_moving() || b.grid_moving())) {
         chimera::OverlapUpdate what;
         what.side_a_moved = a.grid_moving();
@@ -481,6 +506,9 @@ class ChimeraFlow {
   std::vector<Kokkos::View<double*, Memory>> m_face_speeds;
   std::vector<std::array<chimera::SideMotion, 2>> m_side_motions;
   std::unique_ptr<chimera::OversetAssembly<Dim, ExecSpace>> m_overset;
+  /// The assembly (and its report) at the placement before (update_geometry()).
+  std::unique_ptr<chimera::OversetAssembly<Dim, ExecSpace>> m_spare_overset;
+  std::vector<chimera::OversetGridReport> m_spare_overset_reports;
   std::array<std::size_t, 2> m_overset_grids{};
   std::vector<chimera::SharedWall<Dim, ExecSpace>> m_shared_walls;
   std::array<Kokkos::View<double*, Memory>, 2> m_load_weights;

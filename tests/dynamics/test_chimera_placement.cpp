@@ -1,8 +1,9 @@
-// ChimeraFlow::update_geometry keeps the interface overlaps of the placement before as a spare
-// and swaps them back in when the moving grids return there (SSP-RK3 visits t0 + dt twice a
-// step). The swap must give the bits of computing the overlap again: two flows step a turning
-// inner disc through the same RK3 stages, one passing the placements, one not, and their states
-// must agree bit for bit after every step.
+// ChimeraFlow::update_geometry keeps the interface overlaps and the overset assembly of the
+// placement before as a spare and swaps them back in when the moving grids return there
+// (SSP-RK3 visits t0 + dt twice a step). The swap must give the bits of computing them again:
+// two flows step a turning inner grid through the same RK3 stages, one passing the placements,
+// one not, and their states must agree bit for bit after every step (eq. (1), the conservative
+// interface, classical overlap).
 #include "apps/case_config.hpp"
 #include "dynamics/chimera_flow.hpp"
 #include "kernels/riemann/roe.hpp"
@@ -14,6 +15,7 @@
 #include <array>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace redyn;
@@ -82,8 +84,12 @@ std::size_t state_differences(Flow& a, Flow& b) {
 
 TEST_CASE("returning to a placement swaps in its overlap: the bits of computing it again",
           "[unit]") {
-  for (const std::string name :
-       {"vortex_chimera_rotating_extrapolation", "vortex_chimera_rotating_conservative"}) {
+  // The cases' inner grid (grid 0) turns about (centre, centre).
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"vortex_chimera_rotating_extrapolation", 5.0},
+      {"vortex_chimera_rotating_conservative", 5.0},
+      {"rotating_freestream_classical", 0.0}};
+  for (const auto& [name, centre] : cases) {
     INFO(name);
     const dynamics::FlowCase c =
         apps::parse_case_file(std::string(REDYN_SOURCE_DIR) + "/cases/" + name + ".yaml");
@@ -99,8 +105,8 @@ TEST_CASE("returning to a placement swaps in its overlap: the bits of computing 
     // Large turns (a tenth of a piece and more per stage), so that the overlaps change.
     const double step = 0.01;
     for (int k = 0; k < 4; ++k) {
-      rk3_step(cached, k * step, step, 5.0, true);
-      rk3_step(computed, k * step, step, 5.0, false);
+      rk3_step(cached, k * step, step, centre, true);
+      rk3_step(computed, k * step, step, centre, false);
       CHECK(state_differences(cached, computed) == 0);
     }
   }
