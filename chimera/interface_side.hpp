@@ -125,48 +125,37 @@ template <int Dim, class ExecSpace, class CoordinateView>
 ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpace>& side,
                                                 const CoordinateView& x) {
   constexpr int nv = InterfaceSide<Dim, ExecSpace>::piece_vertices;
-  const auto face_nodes = compat::untracked_copy(side.face_nodes);
-  const auto face_size = compat::untracked_copy(side.face_size);
-  const auto piece_face = compat::untracked_copy(side.piece_face);
-  const auto piece_corner = compat::untracked_copy(side.piece_corner);
-  const auto polygon = compat::untracked_copy(side.piece_polygon);
-  const auto area_vector = compat::untracked_copy(side.piece_area_vector);
-  const auto area = compat::untracked_copy(side.piece_area);
-  const auto unit_normal = compat::untracked_copy(side.piece_unit_normal);
-  const auto centroid = compat::untracked_copy(side.piece_centroid);
-  const auto half_extent = compat::untracked_copy(side.piece_half_extent);
-  const auto offsets = compat::untracked_copy(side.entry_piece_offsets);
-  const auto measure = compat::untracked_copy(side.entry_measure);
+  const auto views = compat::untracked_copy(side);
   ItemExtents<Dim> extents;
   kernels::small_parallel_reduce<ExecSpace>(
       REDYN_LABEL("chimera::interface_side_geometry"), side.entry_count,
       KOKKOS_LAMBDA(const Index e, ItemExtents<Dim>& bounds) {
         double length = 0.0;
-        for (Index p = offsets(e); p < offsets(e + 1); ++p) {
-          const Index f = piece_face(p);
-          const int k = piece_corner(p);
+        for (Index p = views.entry_piece_offsets(e); p < views.entry_piece_offsets(e + 1); ++p) {
+          const Index f = views.piece_face(p);
+          const int k = views.piece_corner(p);
           Point<Dim> v[nv];
           double piece_area = 0.0;
           if constexpr (Dim == 2) {
-            const Point<2> x0 = load_point<2>(x, face_nodes(f, 0));
-            const Point<2> x1 = load_point<2>(x, face_nodes(f, 1));
+            const Point<2> x0 = load_point<2>(x, views.face_nodes(f, 0));
+            const Point<2> x1 = load_point<2>(x, views.face_nodes(f, 1));
             const Point<2> m = 0.5 * (x0 + x1);
             v[0] = k == 0 ? x0 : m;
             v[1] = k == 0 ? m : x1;
             const Point<2> d = v[1] - v[0];
-            area_vector(p, 0) = d[1];
-            area_vector(p, 1) = -d[0];
+            views.piece_area_vector(p, 0) = d[1];
+            views.piece_area_vector(p, 1) = -d[0];
             piece_area = norm(d);
           } else {
-            const int s = face_size(f);
+            const int s = views.face_size(f);
             Point<3> c = zero_point<3>();
             for (int l = 0; l < s; ++l) {
-              c = c + load_point<3>(x, face_nodes(f, l));
+              c = c + load_point<3>(x, views.face_nodes(f, l));
             }
             c = (1.0 / s) * c;
-            const Point<3> xk = load_point<3>(x, face_nodes(f, k));
-            const Point<3> xn = load_point<3>(x, face_nodes(f, (k + 1) % s));
-            const Point<3> xp = load_point<3>(x, face_nodes(f, (k + s - 1) % s));
+            const Point<3> xk = load_point<3>(x, views.face_nodes(f, k));
+            const Point<3> xn = load_point<3>(x, views.face_nodes(f, (k + 1) % s));
+            const Point<3> xp = load_point<3>(x, views.face_nodes(f, (k + s - 1) % s));
             v[0] = xk;
             v[1] = 0.5 * (xk + xn);
             v[2] = c;
@@ -174,13 +163,13 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
             // Area vector of a quadrilateral: half the cross product of its diagonals.
             const Point<3> a = 0.5 * cross(v[2] - v[0], v[3] - v[1]);
             for (int d = 0; d < 3; ++d) {
-              area_vector(p, d) = a[d];
+              views.piece_area_vector(p, d) = a[d];
             }
             piece_area = norm(a);
           }
-          area(p) = piece_area;
+          views.piece_area(p) = piece_area;
           for (int d = 0; d < Dim; ++d) {
-            unit_normal(p, d) = area_vector(p, d) / piece_area;
+            views.piece_unit_normal(p, d) = views.piece_area_vector(p, d) / piece_area;
           }
           Point<Dim> c = zero_point<Dim>();
           for (int l = 0; l < nv; ++l) {
@@ -190,17 +179,17 @@ ItemExtents<Dim> update_interface_side_geometry(const InterfaceSide<Dim, ExecSpa
           for (int d = 0; d < Dim; ++d) {
             double h = 0.0;
             for (int l = 0; l < nv; ++l) {
-              polygon(p, l, d) = v[l][d];
+              views.piece_polygon(p, l, d) = v[l][d];
               const double dev = compat::abs(v[l][d] - c[d]);
               h = h > dev ? h : dev;
             }
-            centroid(p, d) = c[d];
-            half_extent(p, d) = h;
+            views.piece_centroid(p, d) = c[d];
+            views.piece_half_extent(p, d) = h;
             bounds.add(d, c[d], h);
           }
           length += piece_area;
         }
-        measure(e) = length;
+        views.entry_measure(e) = length;
       },
       ItemExtentsReducer<Dim, Kokkos::HostSpace>(extents));
   return extents;

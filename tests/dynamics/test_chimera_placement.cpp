@@ -4,10 +4,9 @@
 // two flows step a turning inner grid through the same RK3 stages, one passing the placements,
 // one not, and their states must agree bit for bit after every step (eq. (1), the conservative
 // interface, classical overlap).
-#include "apps/case_config.hpp"
+#include "chimera_case_support.hpp"
 #include "dynamics/chimera_flow.hpp"
 #include "kernels/riemann/roe.hpp"
-#include "mesh/load_mesh.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -91,13 +90,7 @@ TEST_CASE("returning to a placement swaps in its overlap: the bits of computing 
       {"rotating_freestream_classical", 0.0}};
   for (const auto& [name, centre] : cases) {
     INFO(name);
-    const dynamics::FlowCase c =
-        apps::parse_case_file(std::string(REDYN_SOURCE_DIR) + "/cases/" + name + ".yaml");
-    std::vector<mesh::PreparedZone> zones;
-    for (const auto& grid : c.grids) {
-      mesh::Mesh m = mesh::load_mesh(grid.mesh);
-      zones.push_back(mesh::prepare_zone(std::move(m.zones[0]), m.source));
-    }
+    const auto [c, zones] = dynamics::test::load_case(name);
     Flow cached(c, zones, kernels::RoeFlux{});
     Flow computed(c, zones, kernels::RoeFlux{});
     cached.grid(0).enable_grid_motion();

@@ -5,7 +5,7 @@
 // dual-time inner iterations, and the Chimera layer of a turning grid (eq. (1) and the
 // conservative interface on a sliding circle, classical overlap with its donor search: geometry
 // update, fluxes, coupling, report).
-#include "apps/case_config.hpp"
+#include "chimera_case_support.hpp"
 #include "dynamics/chimera_flow.hpp"
 #include "dynamics/flow_solver.hpp"
 #include "flow_test_support.hpp"
@@ -107,13 +107,7 @@ TEST_CASE("a Chimera step on turning grids allocates nothing after the first", "
       {"vortex_chimera_rotating_conservative", 5.0},
       {"rotating_freestream_classical", 0.0}};
   for (const auto& [name, centre] : cases) {
-    const dynamics::FlowCase c =
-        apps::parse_case_file(std::string(REDYN_SOURCE_DIR) + "/cases/" + name + ".yaml");
-    std::vector<mesh::PreparedZone> zones;
-    for (const auto& grid : c.grids) {
-      mesh::Mesh m = mesh::load_mesh(grid.mesh);
-      zones.push_back(mesh::prepare_zone(std::move(m.zones[0]), m.source));
-    }
+    const auto [c, zones] = dynamics::test::load_case(name);
     dynamics::ChimeraFlow<2, Space, kernels::RoeFlux> flow(c, zones, kernels::RoeFlux{});
     flow.grid(0).enable_grid_motion();
     constexpr double coefficients[3][3] = {
