@@ -109,14 +109,11 @@ std::array<OversetGridReport, 2> assemble_overset(OversetAssembly<Dim, ExecSpace
 
 namespace detail {
 /// Donor values of a grid whose primitives are current: its primitive View.
-template <class PrimitiveView>
+template <int Dim, class PrimitiveView>
 struct PrimitiveDonors {
   PrimitiveView prim;
-  template <int N>
-  KOKKOS_INLINE_FUNCTION void operator()(const Index n, double (&q)[N]) const {
-    for (int v = 0; v < N; ++v) {
-      q[v] = prim(n, v);
-    }
+  KOKKOS_INLINE_FUNCTION kernels::Primitive<Dim> operator()(const Index n) const {
+    return kernels::load_primitive<Dim>(prim, n);
   }
 };
 
@@ -131,32 +128,20 @@ struct ConservativeDonors {
   StatusView status;
   kernels::IdealGas gas;
   bool receivers_current = false;
-  KOKKOS_INLINE_FUNCTION void operator()(const Index n, double (&q)[Dim + 2]) const {
+  KOKKOS_INLINE_FUNCTION kernels::Primitive<Dim> operator()(const Index n) const {
     if (receivers_current && status(n) >= fringe_layer1) {
-      for (int v = 0; v < Dim + 2; ++v) {
-        q[v] = prim(n, v);
-      }
-      return;
+      return kernels::load_primitive<Dim>(prim, n);
     }
-    const kernels::Primitive<Dim> w =
-        kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas);
-    q[0] = w.rho;
-    for (int k = 0; k < Dim; ++k) {
-      q[1 + k] = w.u[k];
-    }
-    q[Dim + 1] = w.p;
+    return kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas);
   }
 };
 
 /// Receivers that take the interpolated primitives only (orphans keep their value).
-template <class PrimitiveView>
+template <int Dim, class PrimitiveView>
 struct PrimitiveReceivers {
   PrimitiveView prim;
-  template <int N>
-  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const double (&q)[N]) const {
-    for (int v = 0; v < N; ++v) {
-      prim(n, v) = q[v];
-    }
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const kernels::Primitive<Dim>& w) const {
+    store(prim, n, w);
   }
   KOKKOS_INLINE_FUNCTION void orphan(const Index) const {}
 };
@@ -168,21 +153,12 @@ template <int Dim, class StateView>
 struct FlowReceivers {
   StateView u, prim;
   kernels::IdealGas gas;
-  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const double (&q)[Dim + 2]) const {
-    kernels::Primitive<Dim> w;
-    w.rho = q[0];
-    for (int k = 0; k < Dim; ++k) {
-      w.u[k] = q[1 + k];
-    }
-    w.p = q[Dim + 1];
+  KOKKOS_INLINE_FUNCTION void operator()(const Index n, const kernels::Primitive<Dim>& w) const {
     store(prim, n, w);
     store(u, n, kernels::to_conservative(w, gas));
   }
   KOKKOS_INLINE_FUNCTION void orphan(const Index n) const {
-    const kernels::Primitive<Dim> w =
-        kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas);
-    store(prim, n, w);
-    store(u, n, kernels::to_conservative(w, gas));
+    (*this)(n, kernels::to_primitive(kernels::load_conservative<Dim>(u, n), gas));
   }
 };
 
@@ -190,7 +166,6 @@ struct FlowReceivers {
 template <int Dim, class ExecSpace, class Donors, class Receivers>
 void interpolate_fringe(const OversetGrid<Dim, ExecSpace>& g, const Donors& donor_values,
                         const Receivers& receiver_values) {
-  constexpr int nvar = Dim + 2;
   const auto receivers = compat::untracked_copy(g.receivers);
   const auto donor = compat::untracked_copy(g.donor_element);
   const auto nodes = compat::untracked_copy(g.donor_nodes);
@@ -203,13 +178,15 @@ void interpolate_fringe(const OversetGrid<Dim, ExecSpace>& g, const Donors& dono
           receive.orphan(receivers(t));
           return;
         }
-        double q[nvar] = {};
+        kernels::Primitive<Dim> q{};
         for (int k = 0; k < max_element_nodes && nodes(t, k) >= 0; ++k) {
-          double d[nvar];
-          donors(nodes(t, k), d);
-          for (int v = 0; v < nvar; ++v) {
-            q[v] += weights(t, k) * d[v];
+          const kernels::Primitive<Dim> d = donors(nodes(t, k));
+          const double w = weights(t, k);
+          q.rho += w * d.rho;
+          for (int c = 0; c < Dim; ++c) {
+            q.u[c] += w * d.u[c];
           }
+          q.p += w * d.p;
         }
         receive(receivers(t), q);
       });
@@ -224,10 +201,10 @@ template <int Dim, class ExecSpace, class PrimitiveView>
 void interpolate_fringes(const OversetAssembly<Dim, ExecSpace>& a, const PrimitiveView& prim0,
                          const PrimitiveView& prim1) {
   compat::ScopedRegion region(REDYN_LABEL("chimera::interpolate_fringes"));
-  detail::interpolate_fringe(a.grids[0], detail::PrimitiveDonors<PrimitiveView>{prim1},
-                             detail::PrimitiveReceivers<PrimitiveView>{prim0});
-  detail::interpolate_fringe(a.grids[1], detail::PrimitiveDonors<PrimitiveView>{prim0},
-                             detail::PrimitiveReceivers<PrimitiveView>{prim1});
+  using Donors = detail::PrimitiveDonors<Dim, PrimitiveView>;
+  using Receivers = detail::PrimitiveReceivers<Dim, PrimitiveView>;
+  detail::interpolate_fringe(a.grids[0], Donors{prim1}, Receivers{prim0});
+  detail::interpolate_fringe(a.grids[1], Donors{prim0}, Receivers{prim1});
 }
 
 /// \brief One grid's flow state for couple_overset(): conservative state, primitives (current

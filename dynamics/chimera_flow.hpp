@@ -17,6 +17,7 @@
 #include <array>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,11 +31,13 @@ FlowCase grid_case(const FlowCase& c, std::size_t grid);
 /// \brief Index of the grid named `name`; throws naming the case file and `where` otherwise.
 std::size_t grid_index(const FlowCase& c, const std::string& name, const std::string& where);
 
-/// \brief Where a rigid transform puts the grids that follow it (ChimeraFlow::GridPlacement):
-///        its rotation row by row, translation and mesh reference point, which fix every
-///        coordinate.
-inline std::array<double, 15> grid_placement(const RigidTransform& t) {
-  std::array<double, 15> p{};
+/// \brief Where the moving grids are: the rotation (row by row), translation and mesh reference
+///        point of the rigid transform they all follow, which fix every coordinate.
+using GridPlacement = std::array<double, 15>;
+
+/// \brief The GridPlacement of the grids that follow rigid transform `t`.
+inline GridPlacement grid_placement(const RigidTransform& t) {
+  GridPlacement p{};
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) p[3 * r + c] = t.rotation(r, c);
     p[9 + r] = t.translation[r];
@@ -47,9 +50,6 @@ template <int Dim, class ExecSpace, class Flux>
 class ChimeraFlow {
  public:
   using Solver = FlowSolver<Dim, ExecSpace, Flux>;
-  /// Where the moving grids are: the rotation (row by row), translation and mesh reference
-  /// point of the rigid transform they all follow (grid_placement()).
-  using GridPlacement = std::array<double, 15>;
   static constexpr int nvar = Dim + 2;
   using Memory = typename ExecSpace::memory_space;
 
@@ -153,14 +153,13 @@ class ChimeraFlow {
   ///        now are (grid_placement() of the body's transform, which they all follow; null:
   ///        unknown). Each interface keeps the overlap of the placement before as a spare, and
   ///        the overset pair its assembly: when the grids return to it, the two swap instead of
-  ///        computing again. SSP-RK3
-  ///        puts a prescribed motion's grids at t0 + dt twice a step (its second stage and the
-  ///        step's end), so one overlap update in three is a swap. The same coordinates give
-  ///        the same overlap, so the bits do not change.
+  ///        computing again. SSP-RK3 puts a prescribed motion's grids at t0 + dt twice a step
+  ///        (its second stage and the step's end), so one overlap update in three is a swap.
+  ///        The same coordinates give the same overlap, so the bits do not change.
   void update_geometry(const GridPlacement* placement = nullptr) {
     const bool returned =
-        placement != nullptr && m_spare_placement_known &&
-        std::memcmp(placement->data(), m_spare_placement.data(), sizeof(GridPlacement)) == 0;
+        placement != nullptr && m_spare_placement &&
+        std::memcmp(placement->data(), m_spare_placement->data(), sizeof(GridPlacement)) == 0;
     for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
       const Solver& a = *m_solvers[m_sides[i][0]];
       const Solver& b = *m_solvers[m_sides[i][1]];
@@ -185,10 +184,8 @@ class ChimeraFlow {
       m_coverage_current[i] = false;
     }
     std::swap(m_placement, m_spare_placement);
-    std::swap(m_placement_known, m_spare_placement_known);
     if (!returned) {
-      m_placement_known = placement != nullptr;
-      if (placement != nullptr) m_placement = *placement;
+      m_placement = placement != nullptr ? std::optional<GridPlacement>(*placement) : std::nullopt;
     }
     if (m_overset) {
       const Solver& a = *m_solvers[m_overset_grids[0]];
@@ -498,8 +495,7 @@ class ChimeraFlow {
   std::vector<chimera::CommonSurfaceInterface<Dim, ExecSpace>> m_interfaces;
   /// The interfaces at the placement before (update_geometry()), and the two placements.
   std::vector<chimera::CommonSurfaceInterface<Dim, ExecSpace>> m_spare_interfaces;
-  GridPlacement m_placement{}, m_spare_placement{};
-  bool m_placement_known = false, m_spare_placement_known = false;
+  std::optional<GridPlacement> m_placement, m_spare_placement;
   std::vector<std::array<std::size_t, 2>> m_sides;
   std::vector<bool> m_conservative;
   std::vector<chimera::PartnerStates> m_partner_states;

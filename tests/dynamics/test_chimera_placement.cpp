@@ -36,7 +36,7 @@ dynamics::RigidTransform turn(double angle, double centre) {
 void move(Flow& flow, double angle, double centre, bool with_placement) {
   const dynamics::RigidTransform t = turn(angle, centre);
   flow.grid(0).move_grid(t);
-  const Flow::GridPlacement p = dynamics::grid_placement(t);
+  const dynamics::GridPlacement p = dynamics::grid_placement(t);
   flow.update_geometry(with_placement ? &p : nullptr);
   chimera::RigidFaceMotion m;
   m.omega[2] = 0.1;
