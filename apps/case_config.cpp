@@ -191,7 +191,7 @@ constexpr std::array<std::string_view, 4> kVortexKeys{"type", "center", "strengt
 constexpr std::array<std::string_view, 2> kSolutionKeys{"type", "file"};
 constexpr std::array<std::string_view, 3> kStateKeys{"density", "velocity", "pressure"};
 constexpr std::array<std::string_view, 2> kOutletKeys{"type", "pressure"};
-constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
+constexpr std::array<std::string_view, 14> kNumericsKeys{"flux",
                                                          "entropy_fix",
                                                          "linear_wave_fix",
                                                          "order",
@@ -199,6 +199,7 @@ constexpr std::array<std::string_view, 13> kNumericsKeys{"flux",
                                                          "limiter",
                                                          "venkatakrishnan_k",
                                                          "positivity_safeguard",
+                                                         "a_posteriori_fallback",
                                                          "first_order_steps",
                                                          "freeze_limiter_after",
                                                          "venkatakrishnan_length",
@@ -940,6 +941,7 @@ void CaseReader::read_numerics(const Section& s, NumericsSettings& numerics) con
   read(s, "venkatakrishnan_k", numerics.venkatakrishnan_k, kPositive);
   read(s, "venkatakrishnan_length", numerics.venkatakrishnan_length, kNonNegative);
   read(s, "positivity_safeguard", numerics.positivity_safeguard);
+  read(s, "a_posteriori_fallback", numerics.a_posteriori_fallback);
   read(s, "first_order_steps", numerics.first_order_steps, IntRange{0});
   read(s, "freeze_limiter_after", numerics.freeze_limiter_after, IntRange{0});
   read(s, "wang_epsilon", numerics.wang_epsilon, kPositive);
@@ -1561,6 +1563,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.number("venkatakrishnan_k", c.numerics.venkatakrishnan_k);
   out.number("venkatakrishnan_length", c.numerics.venkatakrishnan_length);
   out.boolean("positivity_safeguard", c.numerics.positivity_safeguard);
+  out.boolean("a_posteriori_fallback", c.numerics.a_posteriori_fallback);
   out.integer("first_order_steps", c.numerics.first_order_steps);
   out.integer("freeze_limiter_after", c.numerics.freeze_limiter_after);
   out.number("wang_epsilon", c.numerics.wang_epsilon);

@@ -38,7 +38,7 @@ void HistoryWriter::write(const dynamics::StepRecord& r) {
     for (int k = 0; k < dim; ++k) header += std::string(",") + momentum_names[k];
     header += ",res_E,res_rho_rel";
     for (int k = 0; k < dim; ++k) header += std::string(",") + momentum_names[k] + "_rel";
-    header += ",res_E_rel,first_order_edges,relaxed_nodes";
+    header += ",res_E_rel,first_order_edges,relaxed_nodes,fallback_nodes";
     if (r.newton_krylov) header += ",linear_iterations,linear_drop,relaxation";
     if (r.dual_time) header += ",inner_iterations,inner_residual_drop";
     if (r.has_body) {
@@ -56,7 +56,7 @@ void HistoryWriter::write(const dynamics::StepRecord& r) {
   std::string row = fmt::format("{},{:.17g},{:.17g},{:.6g}", r.step, r.time, r.dt, r.cfl);
   for (double x : r.residual) row += fmt::format(",{:.17g}", x);
   for (double x : r.residual_relative) row += fmt::format(",{:.17g}", x);
-  row += fmt::format(",{},{}", r.first_order_edges, r.relaxed_nodes);
+  row += fmt::format(",{},{},{}", r.first_order_edges, r.relaxed_nodes, r.fallback_nodes);
   if (r.newton_krylov) {
     row += fmt::format(",{},{:.6g},{:.6g}", r.linear_iterations, r.linear_drop, r.relaxation);
   }
@@ -95,6 +95,7 @@ nlohmann::ordered_json summary_json(const dynamics::FlowCase& c, int dimension, 
   j["stop_reason"] = r.stop_reason;
   if (!r.error.empty()) j["error"] = r.error;
   j["positivity_fallbacks"] = r.positivity_fallbacks;
+  j["a_posteriori_fallbacks"] = r.a_posteriori_fallbacks;
   j["wall_seconds"] = r.wall_seconds;
   j["nodes"] = r.nodes;
   j["edges"] = edges;

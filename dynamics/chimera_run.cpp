@@ -284,7 +284,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         for (int s = 0; s < 3; ++s) {
           if (s > 0) evaluate_all(cfl, false);
           for (std::size_t g = 0; g < grids; ++g)
-            flow.grid(g).update_stage(1.0, 0.0, alpha[s], 0.0);
+            report.fallback_nodes += flow.grid(g).update_stage(1.0, 0.0, alpha[s], 0.0);
           couple();
         }
         for (std::size_t g = 0; g < grids; ++g)
@@ -321,8 +321,8 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
             timed(result.coupling_seconds, [&] { body->stage(s, loads_for_body(w)); });
           }
           for (std::size_t g = 0; g < grids; ++g) {
-            flow.grid(g).update_stage(coefficients[s][0], coefficients[s][1], coefficients[s][2],
-                                      dt);
+            report.fallback_nodes += flow.grid(g).update_stage(
+                coefficients[s][0], coefficients[s][1], coefficients[s][2], dt);
           }
           couple();
         }
@@ -400,6 +400,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       record.residual = report.residual.to_vector();
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
+      record.fallback_nodes = report.fallback_nodes;
       record.dual_time = dual;
       record.inner_iterations = inner_count;
       record.inner_residual_drop = inner_drop;
@@ -429,6 +430,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       for (int k = 0; k < Dim; ++k) record.defect_momentum += defect[1 + k];
       record.defect_energy = defect[Dim + 1];
       result.positivity_fallbacks += report.first_order_edges;
+      result.a_posteriori_fallbacks += report.fallback_nodes;
       const double drop = relative_residuals(record, first_residual);
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         // The grid and node with the largest density residual per unit volume.

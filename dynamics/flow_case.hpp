@@ -103,6 +103,9 @@ struct NumericsSettings {
   /// definition), > 0 = that length everywhere (SU2's reference-length form).
   double venkatakrishnan_length = 0.0;
   bool positivity_safeguard = true;  ///< first order on edges whose reconstruction is not positive
+  /// Explicit stages: first-order HLLC fluxes on the edges of nodes whose update is not
+  /// physical, and the update redone there (kernels/admissibility_fallback.hpp).
+  bool a_posteriori_fallback = true;
   /// Steps run at first order before switching to `order` (start-up of strong-shock cases,
   /// where an impulsive start at second order can overshoot to negative pressure).
   int first_order_steps = 0;

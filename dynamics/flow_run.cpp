@@ -241,6 +241,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       }
       record.first_order_edges = report.first_order_edges;
       record.relaxed_nodes = report.relaxed_nodes;
+      record.fallback_nodes = report.fallback_nodes;
       record.newton_krylov = !unsteady && implicit && c.time.krylov_iterations > 0;
       record.linear_iterations = report.linear_iterations;
       record.linear_drop = report.linear_drop;
@@ -253,6 +254,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         record_body_state(record, *body, solver.time(), c.freestream.alpha_deg);
       }
       result.positivity_fallbacks += report.first_order_edges;
+      result.a_posteriori_fallbacks += report.fallback_nodes;
       const double drop = relative_residuals(record, first_residual);
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         throw DivergenceError(residual_growth_message(

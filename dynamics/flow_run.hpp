@@ -39,6 +39,7 @@ struct StepRecord {
   Coefficients coefficients;
   mesh::Index first_order_edges = 0;  ///< positivity safeguard: edges set to first order
   mesh::Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
+  mesh::Index fallback_nodes = 0;  ///< explicit step: stage updates the a-posteriori fallback redid
   // Steady Newton-Krylov steps (history columns linear_iterations, linear_drop, relaxation).
   bool newton_krylov = false;
   int linear_iterations = 0;  ///< FGMRES iterations of the step
@@ -115,7 +116,8 @@ struct RunResult {
   Coefficients coefficients;
   bool converged = false;
   std::string stop_reason;
-  long long positivity_fallbacks = 0;  ///< sum over steps of the safeguard's first-order edges
+  long long positivity_fallbacks = 0;    ///< sum over steps of the safeguard's first-order edges
+  long long a_posteriori_fallbacks = 0;  ///< sum over steps of the stage updates redone
   std::string error;  ///< divergence message when the run stopped on a non-physical state
   double freestream_pressure = 0.0;  ///< p_inf, for Cp = (p - p_inf) / q_ref
   double dynamic_pressure = 0.0;  ///< q_ref = rho V^2 / 2 (p_inf when the free stream is at rest)

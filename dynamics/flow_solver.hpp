@@ -9,6 +9,7 @@
 #include "dynamics/flow_case.hpp"
 #include "dynamics/initial_solution.hpp"
 #include "dynamics/rigid_transform.hpp"
+#include "kernels/admissibility_fallback.hpp"
 #include "kernels/deterministic_sum.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/gradients.hpp"
@@ -48,10 +49,12 @@ struct StepReport {
   EquationNorms residual;  ///< L2 over nodes of R/V per equation
   kernels::Wrench loads;
   Index first_order_edges = 0;  ///< edges the positivity safeguard set to first order (last stage)
-  Index relaxed_nodes = 0;      ///< implicit step: nodes whose correction was scaled down
-  double relaxation = 1.0;      ///< implicit step, time.relaxation uniform: the update's factor
-  int linear_iterations = 0;    ///< Newton-Krylov step: GMRES iterations taken
-  double linear_drop = 0.0;     ///< Newton-Krylov step: linear residual / initial one
+  /// Nodes whose stage update the a-posteriori fallback redid (summed over the stages)
+  Index fallback_nodes = 0;
+  Index relaxed_nodes = 0;    ///< implicit step: nodes whose correction was scaled down
+  double relaxation = 1.0;    ///< implicit step, time.relaxation uniform: the update's factor
+  int linear_iterations = 0;  ///< Newton-Krylov step: GMRES iterations taken
+  double linear_drop = 0.0;   ///< Newton-Krylov step: linear residual / initial one
 };
 
 /// \brief What a time-accurate explicit step tells a moving body and asks of it, stage by
@@ -128,6 +131,10 @@ class FlowSolver {
     m_implicit = kernels::make_implicit_smoother(
         m_mesh, mesh::colour_nodes(m_mesh.node_count, zone.metrics.edges), m_patches,
         implicit_options(flow_case));
+    if (flow_case.numerics.a_posteriori_fallback) {
+      m_fallback = kernels::make_admissibility_fallback<Dim, ExecSpace>(
+          m_mesh.node_count, m_implicit.entry_patch, m_implicit.patch_parameters);
+    }
     initialise();
   }
 
@@ -205,8 +212,20 @@ class FlowSolver {
   double smallest_time_step() const { return kernels::min_time_step(m_work, m_mesh.node_count); }
 
   /// \brief U = a U0 + b U - c dt R / V, dt the global step (> 0) or the local ones (0).
-  void update_stage(double a, double b, double c, double dt) {
-    kernels::update_stage(m_mesh, m_work, a, b, c, dt);
+  ///        Where the new state is not physical, the a-posteriori fallback redoes the update
+  ///        with first-order HLLC fluxes (numerics.a_posteriori_fallback); a node still not
+  ///        physical then stops the run (DivergenceError) at this stage. Returns the nodes the
+  ///        fallback redid.
+  Index update_stage(double a, double b, double c, double dt) {
+    const Index suspect = kernels::update_stage(m_mesh, m_work, a, b, c, dt);
+    if (suspect == 0) return 0;
+    Index redone = 0;
+    if (m_case.numerics.a_posteriori_fallback) {
+      redone = kernels::apply_admissibility_fallback(m_mesh, m_work, m_fallback, m_blanking, m_gas,
+                                                     b, c, dt);
+    }
+    check_state();
+    return redone;
   }
 
   /// \brief Checks the state, advances the time by dt and refreshes the primitives; returns
@@ -283,7 +302,7 @@ class FlowSolver {
         evaluate_residual(cfl, !(dt > 0.0));
       }
       if (hooks.stage_loads) hooks.stage_loads(s);
-      kernels::update_stage(m_mesh, m_work, stages[s][0], stages[s][1], stages[s][2], dt);
+      report.fallback_nodes += update_stage(stages[s][0], stages[s][1], stages[s][2], dt);
     }
     check_state();
     report.first_order_edges = fallback_edges();
@@ -307,7 +326,7 @@ class FlowSolver {
     // The local steps of the first stage are kept for all stages of the step.
     for (int s = 0; s < 3; ++s) {
       if (s > 0) evaluate_residual(cfl, false);
-      kernels::update_stage(m_mesh, m_work, 1.0, 0.0, alpha[s], 0.0);
+      report.fallback_nodes += update_stage(1.0, 0.0, alpha[s], 0.0);
     }
     check_state();
     report.first_order_edges = fallback_edges();
@@ -948,6 +967,7 @@ class FlowSolver {
   kernels::Primitive<Dim> m_freestream;
   kernels::DeterministicSum<nvar, ExecSpace> m_node_sum;
   kernels::DeterministicSum<6, ExecSpace> m_load_sum;
+  kernels::AdmissibilityFallback<Dim, ExecSpace> m_fallback;
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;

@@ -82,6 +82,33 @@ KOKKOS_INLINE_FUNCTION Primitive<Dim> to_primitive(const Conservative<Dim>& q,
   return w;
 }
 
+/// \brief Whether a state is physical: finite, with density and pressure > 0 (the physical
+///        admissibility of a-posteriori limiting, and the solver's divergence check).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool is_physical(const Primitive<Dim>& w) {
+  bool ok = w.rho > 0.0 && w.p > 0.0 && compat::isfinite(w.rho) && compat::isfinite(w.p);
+  for (int k = 0; k < Dim; ++k) ok = ok && compat::isfinite(w.u[k]);
+  return ok;
+}
+
+/// \brief A division-free screen for is_physical(to_primitive(q)): true when rho, E and
+///        2 rho E are finite and above 1e-290 (clear of the subnormal range, where relative
+///        rounding is lost) and 2 rho E exceeds |m|^2 by a relative margin (1e-12) far above the
+///        rounding of to_primitive(), so that the pressure and velocity it computes are finite and
+///        the pressure positive. False does not mean non-physical (is_physical() decides); the
+///        stage update counts with this screen, which keeps its loop free of divisions.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool clearly_physical(const Conservative<Dim>& q) {
+  constexpr double smallest = 1e-290;
+  double m2 = 0.0;
+  for (int k = 0; k < Dim; ++k) m2 += q.m[k] * q.m[k];
+  // Comparisons only (false for NaN), so that the stage update's loop vectorises.
+  constexpr double largest = 1.7976931348623157e308;
+  const double two_rho_e = 2.0 * q.rho * q.E;
+  return (q.rho > smallest) & (q.rho <= largest) & (q.E > smallest) & (q.E <= largest) &
+         (two_rho_e > smallest) & (two_rho_e > m2 * (1.0 + 1e-12));
+}
+
 /// \brief Velocity component along an (area-weighted) vector n: u . n.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION double normal_velocity(const Primitive<Dim>& w, const Vector<Dim>& n) {

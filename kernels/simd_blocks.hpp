@@ -98,4 +98,52 @@ void simd_parallel_for(const std::string& label, Index n, const Body& body) {
       });
 }
 
+namespace detail {
+/// The block functor of simd_parallel_count() on a host space: the flags of a block's items go
+/// into a small array in the vectorised loop (a running count there would be a loop-carried
+/// dependence, which `omp simd` does not allow), then are summed.
+template <class Body>
+struct SimdCountBlocks {
+  Body body;
+  Index n = 0;
+
+#if defined(__GNUC__)
+  [[gnu::flatten]]
+#endif
+  void
+  operator()(const Index block, Index& count) const {
+    const Index begin = block * simd_block_items;
+    if (begin + simd_block_items <= n) {
+      int flagged[simd_block_items];
+      REDYN_PRAGMA_SIMD
+      for (Index l = 0; l < simd_block_items; ++l) {
+        flagged[l] = body(begin + l) ? 1 : 0;
+      }
+      for (Index l = 0; l < simd_block_items; ++l) count += flagged[l];
+    } else {
+      for (Index i = begin; i < n; ++i) count += body(i) ? 1 : 0;
+    }
+  }
+};
+}  // namespace detail
+
+/// \brief How many i in [0, n) body(i) (which may also write its item's results) returns true
+///        for: simd_parallel_for() with a count (an integer sum, the same on every backend and
+///        thread count).
+template <class ExecSpace, class Body>
+Index simd_parallel_count(const std::string& label, Index n, const Body& body) {
+  Index count = 0;
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace,
+                                           typename ExecSpace::memory_space>::accessible) {
+    const Index blocks = (n + simd_block_items - 1) / simd_block_items;
+    Kokkos::parallel_reduce(label, Kokkos::RangePolicy<ExecSpace>(0, blocks),
+                            detail::SimdCountBlocks<Body>{body, n}, count);
+  } else {
+    Kokkos::parallel_reduce(
+        label, Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i, Index& c) { c += body(i) ? 1 : 0; }, count);
+  }
+  return count;
+}
+
 }  // namespace redyn::kernels

@@ -4,6 +4,7 @@
 ///        outgoing fluxes, dU/dt = -R/V) and these vector updates.
 
 #include "kernels/flow_workspace.hpp"
+#include "kernels/simd_blocks.hpp"
 #include "kernels/view_arguments.hpp"
 
 namespace redyn::kernels {
@@ -16,22 +17,32 @@ namespace redyn::kernels {
 ///          U3 = 1/3 U0 + 2/3 U2 - 2/3 dt R(U2)/V   (1/3, 2/3, 2/3)
 ///        Multistage local time stepping (Jameson, Schmidt & Turkel 1981, AIAA 81-1259):
 ///          U(k) = U0 - alpha_k dt_i R(U(k-1))/V    (1, 0, alpha_k)
+///        Returns how many of the new states may not be physical (kernels/gas.hpp
+///        clearly_physical(), a division-free screen: 0 means every node is physical), counted in
+///        the same pass, for the a-posteriori fallback (kernels/admissibility_fallback.hpp) and
+///        the divergence check.
 template <int Dim, class ExecSpace>
-void update_stage(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
-                  const FlowWorkspace<Dim, ExecSpace>& w, double a, double b, double c,
-                  double global_dt) {
+Index update_stage(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                   const FlowWorkspace<Dim, ExecSpace>& w, double a, double b, double c,
+                   double global_dt) {
   constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto u0 = w.stage_start;
   const auto r = w.residual;
   const auto dt_local = w.time_step;
   const auto volumes = mesh.dual_volumes;
-  Kokkos::parallel_for(
-      REDYN_LABEL("kernels::update_stage"), Kokkos::RangePolicy<ExecSpace>(0, mesh.node_count),
-      KOKKOS_LAMBDA(const Index i) {
+  return simd_parallel_count<ExecSpace>(
+      REDYN_LABEL("kernels::update_stage"), mesh.node_count, KOKKOS_LAMBDA(const Index i) {
         const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
         const double scale = c * dt / volumes(i);
-        for (int v = 0; v < nvar; ++v) u(i, v) = a * u0(i, v) + b * u(i, v) - scale * r(i, v);
+        Conservative<Dim> q;
+        q.rho = a * u0(i, 0) + b * u(i, 0) - scale * r(i, 0);
+        for (int k = 0; k < Dim; ++k) {
+          q.m[k] = a * u0(i, 1 + k) + b * u(i, 1 + k) - scale * r(i, 1 + k);
+        }
+        q.E = a * u0(i, nvar - 1) + b * u(i, nvar - 1) - scale * r(i, nvar - 1);
+        store(u, i, q);
+        return !clearly_physical(q);
       });
 }
 
@@ -44,9 +55,7 @@ Index first_invalid_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_coun
   Kokkos::parallel_reduce(
       REDYN_LABEL("kernels::first_invalid_node"), Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
-        const Primitive<Dim> p = to_primitive(load_conservative<Dim>(u, i), gas);
-        bool ok = p.rho > 0.0 && p.p > 0.0 && compat::isfinite(p.rho) && compat::isfinite(p.p);
-        for (int k = 0; k < Dim; ++k) ok = ok && compat::isfinite(p.u[k]);
+        const bool ok = is_physical(to_primitive(load_conservative<Dim>(u, i), gas));
         if (!ok && i < m) m = i;
       },
       Kokkos::Min<Index>(first));

@@ -9,3 +9,5 @@ redyn_add_test(NAME test_boundary_flux SOURCES test_boundary_flux.cpp LABELS uni
   LINK redyn::kernels)
 redyn_add_test(NAME test_edge_fluxes SOURCES test_edge_fluxes.cpp LABELS unit
   LINK redyn::mesh redyn::kernels)
+redyn_add_test(NAME test_admissibility_fallback SOURCES test_admissibility_fallback.cpp
+  LABELS unit LINK redyn::mesh redyn::kernels)

@@ -1,0 +1,244 @@
+#pragma once
+/// \file
+/// \brief A-posteriori first-order fallback of an explicit stage: the MOOD idea (Clain, Diot &
+///        Loubere, J. Comput. Phys. 230, 4028-4050, 2011, doi:10.1016/j.jcp.2011.02.026) with
+///        its physical admissibility detection and first order as the last scheme of the
+///        cascade. After the stage update, every node whose new state is not physical (not
+///        finite, density or pressure <= 0: is_physical()) gets first-order HLLC fluxes of the
+///        stage's node states on all its edges, and each node touching such an edge has its
+///        update corrected by the change of its residual:
+///
+///     U_i <- U_i - c dt_i / V_i sum_{replaced e of i} s_ie (F'_e - F_e),
+///
+///        which is the stage's update with the replaced fluxes (to round-off) without keeping
+///        the stage's input state. Each replaced flux enters both its nodes with opposite signs,
+///        so the fallback conserves exactly. HLLC with the Einfeldt-Batten wave speeds is
+///        positively conservative (Batten, Clarke, Lambert & Causon 1997,
+///        doi:10.1137/S1064827593260140): a node whose fluxes are all first-order HLLC gets a
+///        physical forward-Euler update within its CFL bound. The replaced fluxes are those of
+///        the state the stage steps from, so that the redone update is such a forward-Euler step:
+///        - an SSP-RK3 stage U = a U0 + b (U_s - dt R(U_s) / V) (b = c) is a convex combination
+///          of U0 and a forward-Euler step from the stage's input state U_s: fluxes of U_s;
+///        - a stage of the multistage scheme U = U0 - alpha dt R(U_(k-1)) / V (b = 0) is not: the
+///          outflow of a near-vacuum node computed from U_(k-1) can exceed what U0 holds. The
+///          replaced fluxes, and the boundary fluxes of the failing nodes, are then those of
+///          U0, which makes the node's update a forward-Euler step from U0.
+///        The a-priori positivity fallback of
+///        kernels/reconstruction.hpp only sees the reconstructed states; a hypersonic expansion
+///        to near vacuum (the leeward side of cases/naca0012_m20_a20.yaml) makes the update
+///        itself non-physical with positive edge states.
+///
+///        The correction can make a neighbour non-physical in turn: passes repeat over the
+///        nodes the last pass touched until none fails anew (at most max_passes). A node that
+///        is still not physical with all its edges replaced is left for the solver's state
+///        check to report. Deterministic: node lists come from scans, the flags from integer
+///        stores whose result does not depend on their order, and every node sums its own
+///        replaced edges in its edge order.
+
+#include "kernels/boundary_flux.hpp"
+#include "kernels/flow_workspace.hpp"
+#include "kernels/riemann/hllc.hpp"
+#include "kernels/small_kernels.hpp"
+#include "mesh/device_mesh.hpp"
+
+namespace redyn::kernels {
+
+/// \brief Work arrays of the fallback, allocated with the solver (none in the time loop).
+template <int Dim, class ExecSpace>
+struct AdmissibilityFallback {
+  using memory_space = typename ExecSpace::memory_space;
+  /// Per node: 0 its edges keep their fluxes, 1 replaced in an earlier pass of this stage,
+  /// 2 failing in the current pass (its edges are replaced now).
+  Kokkos::View<int*, memory_space> status;
+  /// Per node: 1 when it touches an edge replaced in the current pass.
+  Kokkos::View<int*, memory_space> touched;
+  /// The nodes whose edges this stage replaced, pass after pass (ascending within a pass).
+  Kokkos::View<Index*, memory_space> replaced;
+  /// The nodes touching an edge replaced in the current pass, ascending.
+  Kokkos::View<Index*, memory_space> affected;
+  /// The boundary conditions, for the boundary fluxes of U0: entry -> patch -> parameters.
+  Kokkos::View<const int*, memory_space> entry_patch;
+  Kokkos::View<const BoundaryParameters<Dim>*, memory_space> patch_parameters;
+  int max_passes = 8;
+};
+
+/// \brief The fallback's arrays for a mesh of node_count nodes, with the boundary conditions
+///        `patch_parameters(entry_patch(b))` of each boundary entry b (shared, not copied).
+template <int Dim, class ExecSpace>
+AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
+    Index node_count,
+    const Kokkos::View<const int*, typename ExecSpace::memory_space>& entry_patch,
+    const Kokkos::View<const BoundaryParameters<Dim>*, typename ExecSpace::memory_space>&
+        patch_parameters) {
+  AdmissibilityFallback<Dim, ExecSpace> f;
+  f.entry_patch = entry_patch;
+  f.patch_parameters = patch_parameters;
+  f.status = decltype(f.status)("fallback::status", node_count);
+  f.touched = decltype(f.touched)("fallback::touched", node_count);
+  f.replaced = decltype(f.replaced)("fallback::replaced", node_count);
+  f.affected = decltype(f.affected)("fallback::affected", node_count);
+  return f;
+}
+
+/// \brief After update_stage(mesh, w, a, b, c, global_dt) found non-physical nodes: replaces
+///        their edges' fluxes and corrects the updates (see the file comment; U0 is
+///        w.stage_start, U_s the state of w.primitive). Nodes with a
+///        non-zero `blanking` entry (classical Chimera holes and fringes; an empty View: none)
+///        are neither checked nor corrected, as their residual is zero. Also adds the change to
+///        w.residual; w.edge_flux keeps the stage's fluxes. Returns how many nodes had their
+///        edges replaced.
+template <int Dim, class ExecSpace>
+Index apply_admissibility_fallback(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
+                                   const FlowWorkspace<Dim, ExecSpace>& w,
+                                   const AdmissibilityFallback<Dim, ExecSpace>& fallback,
+                                   const Kokkos::View<const int*, typename ExecSpace::memory_space>&
+                                       blanking,
+                                   const IdealGas& gas, double b, double c, double global_dt) {
+  constexpr int nvar = variable_count<Dim>;
+  const auto u = w.conservative;
+  const auto prim = w.primitive;
+  const auto u0 = w.stage_start;
+  const auto boundary_flux_view = w.boundary_flux;
+  const auto boundary_normals = mesh.boundary_normals;
+  const auto boundary_face_speeds = mesh.boundary_face_speeds;
+  const auto node_boundary_offsets = mesh.node_boundary_offsets;
+  const auto node_boundary_entries = mesh.node_boundary_entries;
+  const auto entry_patch = fallback.entry_patch;
+  const auto patch_parameters = fallback.patch_parameters;
+  const bool from_start = b == 0.0;
+  const auto residual = w.residual;
+  const auto edge_flux = w.edge_flux;
+  const auto dt_local = w.time_step;
+  const auto volumes = mesh.dual_volumes;
+  const auto edge_nodes = mesh.edge_nodes;
+  const auto normals = mesh.edge_normals;
+  const auto face_speeds = mesh.edge_face_speeds;
+  const auto offsets = mesh.node_edge_offsets;
+  const auto node_edges = mesh.node_edges;
+  const auto status = fallback.status;
+  const auto touched = fallback.touched;
+  const auto replaced = fallback.replaced;
+  const auto affected = fallback.affected;
+  const bool has_blanking = blanking.extent(0) > 0;
+  const Index n = mesh.node_count;
+  const auto computed = KOKKOS_LAMBDA(const Index i) {
+    return !has_blanking || blanking(i) == 0;
+  };
+  // The state the replaced fluxes are evaluated at (see the file comment).
+  const auto state = KOKKOS_LAMBDA(const Index i) {
+    return from_start ? to_primitive(load_conservative<Dim>(u0, i), gas)
+                      : load_primitive<Dim>(prim, i);
+  };
+  const auto fails = KOKKOS_LAMBDA(const Index i) {
+    return status(i) == 0 && computed(i) && !is_physical(to_primitive(load_conservative<Dim>(u, i), gas));
+  };
+
+  Index total = 0;
+  Index affected_count = 0;
+  for (int pass = 0; pass < fallback.max_passes; ++pass) {
+    // The nodes failing anew: at the first pass any node, later only those the last pass touched.
+    Index fresh = 0;
+    const Index first = total;
+    if (pass == 0) {
+      Kokkos::parallel_scan(
+          REDYN_LABEL("fallback::detect"), Kokkos::RangePolicy<ExecSpace>(0, n),
+          KOKKOS_LAMBDA(const Index i, Index& slot, const bool final) {
+            const bool failing = fails(i);
+            if (final && failing) replaced(first + slot) = i;
+            slot += failing ? 1 : 0;
+          },
+          fresh);
+    } else {
+      small_parallel_scan<ExecSpace>(
+          REDYN_LABEL("fallback::detect_touched"), affected_count,
+          KOKKOS_LAMBDA(const Index q, Index& slot, const bool final) {
+            const Index i = affected(q);
+            const bool failing = fails(i);
+            if (final && failing) replaced(first + slot) = i;
+            slot += failing ? 1 : 0;
+          },
+          fresh);
+    }
+    if (fresh == 0) break;
+    total += fresh;
+    small_parallel_for<ExecSpace>(
+        REDYN_LABEL("fallback::mark"), fresh, KOKKOS_LAMBDA(const Index q) {
+          const Index i = replaced(first + q);
+          status(i) = 2;
+          Kokkos::atomic_exchange(&touched(i), 1);
+          for (Index p = offsets(i); p < offsets(i + 1); ++p) {
+            const Index e = node_edges(p);
+            const Index j = edge_nodes(e, 0) == i ? edge_nodes(e, 1) : edge_nodes(e, 0);
+            Kokkos::atomic_exchange(&touched(j), 1);
+          }
+        });
+    Kokkos::parallel_scan(
+        REDYN_LABEL("fallback::list_affected"), Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i, Index& slot, const bool final) {
+          const bool marked = touched(i) != 0;
+          if (final && marked) {
+            affected(slot) = i;
+            touched(i) = 0;
+          }
+          slot += marked ? 1 : 0;
+        },
+        affected_count);
+    // An edge is replaced in this pass when one node fails now and neither failed before
+    // (a node that failed before had all its edges replaced then).
+    small_parallel_for<ExecSpace>(
+        REDYN_LABEL("fallback::correct"), affected_count, KOKKOS_LAMBDA(const Index q) {
+          const Index i = affected(q);
+          if (!computed(i)) return;
+          double change[nvar] = {};
+          bool any = false;
+          for (Index p = offsets(i); p < offsets(i + 1); ++p) {
+            const Index e = node_edges(p);
+            const Index from_node = edge_nodes(e, 0);
+            const Index to_node = edge_nodes(e, 1);
+            const int s_from = status(from_node);
+            const int s_to = status(to_node);
+            if (!((s_from == 2 || s_to == 2) && s_from != 1 && s_to != 1)) continue;
+            Vector<Dim> normal;
+            for (int k = 0; k < Dim; ++k) normal[k] = normals(e, k);
+            const Conservative<Dim> f =
+                HllcFlux{}(state(from_node), state(to_node), normal, gas, face_speeds(e));
+            const double sign = from_node == i ? 1.0 : -1.0;
+            change[0] += sign * (f.rho - edge_flux(e, 0));
+            for (int k = 0; k < Dim; ++k) change[1 + k] += sign * (f.m[k] - edge_flux(e, 1 + k));
+            change[nvar - 1] += sign * (f.E - edge_flux(e, nvar - 1));
+            any = true;
+          }
+          if (from_start && status(i) == 2) {
+            const Primitive<Dim> wi = state(i);
+            for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
+              const Index entry = node_boundary_entries(p);
+              Vector<Dim> normal;
+              for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(entry, k);
+              const Conservative<Dim> f =
+                  boundary_flux(patch_parameters(entry_patch(entry)), wi, normal, gas,
+                                boundary_face_speeds(entry));
+              change[0] += f.rho - boundary_flux_view(entry, 0);
+              for (int k = 0; k < Dim; ++k) change[1 + k] += f.m[k] - boundary_flux_view(entry, 1 + k);
+              change[nvar - 1] += f.E - boundary_flux_view(entry, nvar - 1);
+              any = true;
+            }
+          }
+          if (!any) return;
+          const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
+          const double scale = c * dt / volumes(i);
+          for (int v = 0; v < nvar; ++v) {
+            u(i, v) -= scale * change[v];
+            residual(i, v) += change[v];
+          }
+        });
+    small_parallel_for<ExecSpace>(
+        REDYN_LABEL("fallback::settle"), fresh,
+        KOKKOS_LAMBDA(const Index q) { status(replaced(first + q)) = 1; });
+  }
+  small_parallel_for<ExecSpace>(
+      REDYN_LABEL("fallback::reset"), total,
+      KOKKOS_LAMBDA(const Index q) { status(replaced(q)) = 0; });
+  return total;
+}
+
+}  // namespace redyn::kernels

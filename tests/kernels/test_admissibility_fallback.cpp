@@ -1,0 +1,385 @@
+// The a-posteriori fallback of kernels/admissibility_fallback.hpp: a first-order Roe stage of a
+// flow that expands into near vacuum, at a time step past Roe's positivity, leaves nodes with
+// negative density or pressure; the fallback makes every node physical and gives the update that
+// a from-scratch evaluation with the replaced fluxes gives (first-order HLLC of the stage's
+// input state for SSP-RK3 stages, of U0 for multistage stages, boundary fluxes included), pass
+// after pass, with the same nodes replaced (also where a correction makes a neighbour fail, past
+// the positivity bound); with a global step it conserves to round-off; the same bits on Serial
+// and the default space; nothing changes where every node is physical; the stage update's
+// division-free screen never passes a state whose computed pressure is not positive.
+#include "kernels/admissibility_fallback.hpp"
+#include "kernels/flow_residual.hpp"
+#include "kernels/reconstruction.hpp"
+#include "kernels/riemann/hllc.hpp"
+#include "kernels/riemann/roe.hpp"
+#include "kernels/time_integration.hpp"
+#include "test_gradients_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <tuple>
+#include <set>
+#include <vector>
+
+using namespace redyn::kernels;
+using namespace redyn::kernels::test;
+using redyn::mesh::Index;
+
+namespace {
+
+/// How the near-vacuum core of expansion_state() is set up.
+struct Core {
+  double density = 1e-4;  ///< near vacuum, against 1 around it
+  double speed = 6.0;     ///< radially outwards: Mach ~5 of the surroundings
+  /// y of the centre: 0.05 puts the core against the boundary y = 0, whose nodes then fail
+  /// too (boundary fluxes), 0.25 keeps it inside.
+  double centre_y = 0.05;
+};
+
+/// The stage's input state: gas at rest except for a core of radius 0.3 whose gas runs
+/// radially outwards, and a pressure jump across x = 0.35. `scale` > 1 makes a second, different
+/// positive state (the U0 of the tests).
+template <int Dim>
+Primitive<Dim> expansion_state(const std::array<double, Dim>& x, double scale, const Core& core) {
+  double r2 = 0.0;
+  std::array<double, Dim> d{};
+  for (int k = 0; k < Dim; ++k) {
+    d[k] = x[k] - (k == 1 ? core.centre_y : 0.5);
+    r2 += d[k] * d[k];
+  }
+  const double r = std::sqrt(r2);
+  Primitive<Dim> w;
+  const bool inside = r < 0.3;
+  w.rho = (inside ? core.density : 1.0) * scale;
+  w.p = (inside ? 0.1 * core.density : (x[0] < 0.35 ? 1.0 : 0.5)) * scale;
+  for (int k = 0; k < Dim; ++k) w.u[k] = inside && r > 0.0 ? core.speed * d[k] / r : 0.0;
+  return w;
+}
+
+struct StageResult {
+  Index non_physical = 0;  ///< update_stage's count
+  Index redone = 0;        ///< apply_admissibility_fallback's count
+  std::vector<double> fallback;   ///< U after the fallback
+  std::vector<double> reference;  ///< U of the from-scratch evaluation
+  std::vector<double> magnitude;  ///< per value, sum of |terms| of its update (round-off scale)
+  std::vector<double> plain;      ///< U after update_stage alone
+  std::vector<double> volumes;
+  std::size_t reference_replaced = 0;
+  int reference_passes = 0;
+  bool all_physical = false;
+};
+
+/// One stage U = a U0 + b U_s - c dt R(U_s) / V with first-order Roe fluxes and supersonic
+/// outflow boundaries, dt global (cfl times the smallest local step) or local, then the fallback;
+/// and the reference: the replaced-node set grown pass after pass as the file comment says, the
+/// update evaluated from scratch on the host with the replaced fluxes.
+template <int Dim, class ExecSpace>
+StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, double c, double cfl,
+                      bool global_step, const Core& core = {}) {
+  using Memory = typename ExecSpace::memory_space;
+  constexpr int nvar = Dim + 2;
+  const auto m = device_mesh<Dim, ExecSpace>(p);
+  const IdealGas gas{};
+  FlowWorkspace<Dim, ExecSpace> w = make_flow_workspace(m);
+  const auto coordinates = to_host(m.coordinates);
+  {
+    auto prim = Kokkos::create_mirror_view(w.primitive);
+    auto u = Kokkos::create_mirror_view(w.conservative);
+    auto u0 = Kokkos::create_mirror_view(w.stage_start);
+    for (Index i = 0; i < m.node_count; ++i) {
+      std::array<double, Dim> x;
+      for (int k = 0; k < Dim; ++k) x[k] = coordinates(i, k);
+      const Primitive<Dim> ws = expansion_state<Dim>(x, 1.0, core);
+      store(prim, i, ws);
+      store(u, i, to_conservative(ws, gas));
+      store(u0, i, to_conservative(expansion_state<Dim>(x, 1.3, core), gas));
+    }
+    Kokkos::deep_copy(w.primitive, prim);
+    Kokkos::deep_copy(w.conservative, u);
+    Kokkos::deep_copy(w.stage_start, u0);
+  }
+  const MusclEdgeStates<Dim, ExecSpace> states = make_muscl_edge_states<Dim, ExecSpace>(
+      m, ReconstructionOrder::First, w.gradients, w.limiter, w.first_order_edges);
+  PatchCondition<Dim> outflow;
+  outflow.begin = 0;
+  outflow.end = m.boundary_entry_count;
+  outflow.parameters.kind = BoundaryKind::SupersonicOutflow;
+  compute_edge_fluxes(m, w, RoeFlux{}, states, gas);
+  compute_boundary_fluxes(m, w, {outflow}, gas);
+  gather_residual(m, w, cfl);
+  const double dt = global_step ? min_time_step(w, m.node_count) : 0.0;
+
+  Kokkos::View<int*, Memory> entry_patch("test::entry_patch", m.boundary_entry_count);
+  Kokkos::View<BoundaryParameters<Dim>*, Memory> parameters("test::parameters", 1);
+  {
+    auto h = Kokkos::create_mirror_view(parameters);
+    h(0) = outflow.parameters;
+    Kokkos::deep_copy(parameters, h);
+  }
+  const AdmissibilityFallback<Dim, ExecSpace> fallback =
+      make_admissibility_fallback<Dim, ExecSpace>(m.node_count, entry_patch, parameters);
+
+  StageResult result;
+  result.non_physical = update_stage(m, w, a, b, c, dt);
+  // A copy (to_host() returns the View itself where the space's memory is the host's).
+  auto plain = Kokkos::create_mirror(Kokkos::HostSpace(), w.conservative);
+  Kokkos::deep_copy(plain, w.conservative);
+  result.redone = apply_admissibility_fallback(m, w, fallback, {}, gas, b, c, dt);
+  const auto after = to_host(w.conservative);
+
+  // The reference on the host.
+  const auto edge_nodes = to_host(m.edge_nodes);
+  const auto normals = to_host(m.edge_normals);
+  const auto boundary_nodes = to_host(m.boundary_nodes);
+  const auto boundary_normals = to_host(m.boundary_normals);
+  const auto edge_flux = to_host(w.edge_flux);
+  const auto boundary_flux_host = to_host(w.boundary_flux);
+  const auto prim = to_host(w.primitive);
+  const auto u0 = to_host(w.stage_start);
+  const auto time_step = to_host(w.time_step);
+  const auto volumes = to_host(m.dual_volumes);
+  const std::size_t n = static_cast<std::size_t>(m.node_count);
+  const bool from_start = b == 0.0;
+  const auto state = [&](Index i) {
+    return from_start ? to_primitive(load_conservative<Dim>(u0, i), gas)
+                      : load_primitive<Dim>(prim, i);
+  };
+  std::vector<double> us(n * nvar);
+  for (Index i = 0; i < m.node_count; ++i) {
+    const Conservative<Dim> q = to_conservative(load_primitive<Dim>(prim, i), gas);
+    us[i * nvar] = q.rho;
+    for (int k = 0; k < Dim; ++k) us[i * nvar + 1 + k] = q.m[k];
+    us[i * nvar + nvar - 1] = q.E;
+  }
+  std::vector<bool> replaced(n, false);
+  std::vector<double> u(n * nvar), magnitude(n * nvar);
+  const auto evaluate = [&] {
+    std::vector<double> r(n * nvar, 0.0), size(n * nvar, 0.0);
+    const auto add = [&](Index i, double sign, const double* f) {
+      for (int v = 0; v < nvar; ++v) {
+        r[i * nvar + v] += sign * f[v];
+        size[i * nvar + v] += std::abs(f[v]);
+      }
+    };
+    for (Index e = 0; e < m.edge_count; ++e) {
+      const Index i = edge_nodes(e, 0), j = edge_nodes(e, 1);
+      double f[nvar];
+      if (replaced[i] || replaced[j]) {
+        Vector<Dim> normal;
+        for (int k = 0; k < Dim; ++k) normal[k] = normals(e, k);
+        const Conservative<Dim> h = HllcFlux{}(state(i), state(j), normal, gas);
+        f[0] = h.rho;
+        for (int k = 0; k < Dim; ++k) f[1 + k] = h.m[k];
+        f[nvar - 1] = h.E;
+      } else {
+        for (int v = 0; v < nvar; ++v) f[v] = edge_flux(e, v);
+      }
+      add(i, 1.0, f);
+      add(j, -1.0, f);
+    }
+    for (Index q = 0; q < m.boundary_entry_count; ++q) {
+      const Index i = boundary_nodes(q);
+      double f[nvar];
+      if (from_start && replaced[i]) {
+        Vector<Dim> normal;
+        for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(q, k);
+        const Conservative<Dim> h = boundary_flux(outflow.parameters, state(i), normal, gas);
+        f[0] = h.rho;
+        for (int k = 0; k < Dim; ++k) f[1 + k] = h.m[k];
+        f[nvar - 1] = h.E;
+      } else {
+        for (int v = 0; v < nvar; ++v) f[v] = boundary_flux_host(q, v);
+      }
+      add(i, 1.0, f);
+    }
+    for (Index i = 0; i < m.node_count; ++i) {
+      const double scale = c * (dt > 0.0 ? dt : time_step(i)) / volumes(i);
+      for (int v = 0; v < nvar; ++v) {
+        const std::size_t k = i * nvar + v;
+        u[k] = a * u0(i, v) + b * us[k] - scale * r[k];
+        magnitude[k] = std::abs(a * u0(i, v)) + std::abs(b * us[k]) + scale * size[k];
+      }
+    }
+  };
+  const auto physical = [&](Index i) {
+    Conservative<Dim> q;
+    q.rho = u[i * nvar];
+    for (int k = 0; k < Dim; ++k) q.m[k] = u[i * nvar + 1 + k];
+    q.E = u[i * nvar + nvar - 1];
+    return is_physical(to_primitive(q, gas));
+  };
+  evaluate();
+  for (int pass = 0; pass < fallback.max_passes; ++pass) {
+    std::vector<Index> fresh;
+    for (Index i = 0; i < m.node_count; ++i) {
+      if (!replaced[i] && !physical(i)) fresh.push_back(i);
+    }
+    if (fresh.empty()) break;
+    for (const Index i : fresh) replaced[i] = true;
+    result.reference_replaced += fresh.size();
+    result.reference_passes = pass + 1;
+    evaluate();
+  }
+
+  result.all_physical = true;
+  for (Index i = 0; i < m.node_count; ++i) {
+    const bool ok = is_physical(to_primitive(load_conservative<Dim>(after, i), gas));
+    result.all_physical = result.all_physical && ok;
+    result.volumes.push_back(volumes(i));
+    for (int v = 0; v < nvar; ++v) {
+      result.fallback.push_back(after(i, v));
+      result.plain.push_back(plain(i, v));
+    }
+  }
+  result.reference = u;
+  result.magnitude = magnitude;
+  return result;
+}
+
+/// Largest |fallback - reference| / magnitude (the update's round-off scale).
+double largest_relative_difference(const StageResult& r) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < r.reference.size(); ++k) {
+    largest = std::max(largest, std::abs(r.fallback[k] - r.reference[k]) / r.magnitude[k]);
+  }
+  return largest;
+}
+
+template <int Dim>
+void require_fallback_matches_reference(const std::string& source, double jitter) {
+  const auto p = prepared_mesh(source, jitter);
+  struct Stage {
+    const char* name;
+    double a, b, c;
+    bool global;
+  };
+  for (const Stage& s : {Stage{"SSP-RK3 stage 1, global step", 0.0, 1.0, 1.0, true},
+                         Stage{"SSP-RK3 stage 2, global step", 0.75, 0.25, 0.25, true},
+                         Stage{"multistage, local steps", 1.0, 0.0, 1.0, false}}) {
+    INFO(source << ": " << s.name);
+    const StageResult r = run_stage<Dim, Space>(p, s.a, s.b, s.c, 0.9, s.global);
+    // The test needs a stage that fails without the fallback.
+    REQUIRE(r.non_physical > 0);
+    CHECK(r.all_physical);
+    CHECK(static_cast<std::size_t>(r.redone) == r.reference_replaced);
+    CHECK(largest_relative_difference(r) <= 1e-13);
+    UNSCOPED_INFO(source << ": " << s.name << ": " << r.non_physical << " non-physical, "
+                         << r.redone << " redone in " << r.reference_passes << " passes");
+    if (s.global) {
+      // Every replaced flux enters both its nodes: sum V (U - U_plain) = 0 to round-off.
+      const int nvar = Dim + 2;
+      for (int v = 0; v < nvar; ++v) {
+        double sum = 0.0, change = 0.0, scale = 0.0;
+        for (std::size_t i = 0; i < r.volumes.size(); ++i) {
+          const std::size_t k = i * nvar + v;
+          const double d = r.volumes[i] * (r.fallback[k] - r.plain[k]);
+          sum += d;
+          change += std::abs(d);
+          // The round-off scale of the nodes the fallback changed.
+          if (d != 0.0) scale += r.volumes[i] * r.magnitude[k];
+        }
+        REQUIRE(change > 1e-6 * scale);
+        CHECK(std::abs(sum) <= 1e-13 * scale);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("The fallback redoes non-physical updates with first-order HLLC fluxes, 2-D",
+          "[fallback]") {
+  require_fallback_matches_reference<2>("rectangle(nx=24,ny=24,type=mixed)", 0.3);
+}
+
+TEST_CASE("The fallback redoes non-physical updates with first-order HLLC fluxes, 3-D",
+          "[fallback]") {
+  require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12);
+}
+
+TEST_CASE("The fallback gives the same bits on Serial and the default space", "[fallback]") {
+  using Serial = std::tuple_element_t<0, redyn::EnabledExecutionSpaces>;
+  const auto p2 = prepared_mesh("rectangle(nx=24,ny=24,type=mixed)", 0.3);
+  const auto p3 = prepared_mesh("box(nx=8,ny=8,nz=8,type=mixed)", 0.12);
+  // Two passes in 2-D (multistage stage past the positivity bound), one in 3-D.
+  const Core inner{1e-2, 4.0, 0.25};
+  const StageResult a2 = run_stage<2, Serial>(p2, 1.0, 0.0, 1.0, 3.0, false, inner);
+  const StageResult b2 = run_stage<2, Space>(p2, 1.0, 0.0, 1.0, 3.0, false, inner);
+  const StageResult a3 = run_stage<3, Serial>(p3, 0.0, 1.0, 1.0, 0.9, true);
+  const StageResult b3 = run_stage<3, Space>(p3, 0.0, 1.0, 1.0, 0.9, true);
+  REQUIRE(a2.reference_passes >= 2);
+  REQUIRE(a3.redone > 0);
+  CHECK(a2.redone == b2.redone);
+  CHECK(a3.redone == b3.redone);
+  CHECK(std::memcmp(a2.fallback.data(), b2.fallback.data(), a2.fallback.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(a3.fallback.data(), b3.fallback.data(), a3.fallback.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("Where every update is physical nothing changes", "[fallback]") {
+  const auto p = prepared_mesh("rectangle(nx=12,ny=12,type=mixed)", 0.3);
+  const StageResult r = run_stage<2, Space>(p, 0.0, 1.0, 1.0, 0.5, true, Core{0.5, 0.5, 0.25});
+  REQUIRE(r.non_physical == 0);
+  CHECK(r.redone == 0);
+  CHECK(std::memcmp(r.fallback.data(), r.plain.data(), r.plain.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("Passes repeat over the nodes a correction made non-physical", "[fallback]") {
+  // Past the positivity bound (a multistage stage at CFL 3) the corrections make neighbours
+  // non-physical: the second pass must replace exactly the reference's further nodes, and give
+  // the update from scratch.
+  const auto p = prepared_mesh("rectangle(nx=24,ny=24,type=mixed)", 0.3);
+  const StageResult r = run_stage<2, Space>(p, 1.0, 0.0, 1.0, 3.0, false, Core{1e-2, 4.0, 0.25});
+  REQUIRE(r.reference_passes >= 2);
+  CHECK(static_cast<std::size_t>(r.redone) == r.reference_replaced);
+  CHECK(largest_relative_difference(r) <= 1e-13);
+}
+
+TEST_CASE("The stage update's screen passes only states to_primitive keeps physical",
+          "[fallback]") {
+  // clearly_physical() is division-free; where it passes a state, the pressure to_primitive()
+  // computes must be positive and finite, down to internal energies of 1e-11 of the kinetic one
+  // and densities from 1e-300 to 1e300. Beyond its margin it must still pass ordinary states.
+  const IdealGas gas{};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int passed = 0, near = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Conservative<3> q;
+    q.rho = std::pow(10.0, 300.0 * unit(rng));
+    const double speed = std::pow(10.0, 3.0 * unit(rng));
+    double m2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      q.m[k] = q.rho * speed * unit(rng);
+      m2 += q.m[k] * q.m[k];
+    }
+    // Internal energy a relative 1e-9 .. 1e-17 (either sign) of the kinetic energy.
+    const double relative = std::pow(10.0, -9.0 - 8.0 * std::abs(unit(rng))) * unit(rng);
+    q.E = 0.5 * m2 / q.rho * (1.0 + relative);
+    if (!std::isfinite(q.E)) continue;
+    if (clearly_physical(q)) {
+      ++passed;
+      INFO("rho " << q.rho << " m " << q.m[0] << " " << q.m[1] << " " << q.m[2] << " E " << q.E << " relative " << relative << " p " << to_primitive(q, gas).p);
+      REQUIRE(is_physical(to_primitive(q, gas)));
+    }
+    if (std::abs(relative) < 1e-12 && relative > 0.0) ++near;
+  }
+  CHECK(passed > 10000);
+  CHECK(near > 1000);
+  Conservative<2> ordinary{1.0, {0.5, -0.2}, 2.5};
+  CHECK(clearly_physical(ordinary));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < 4; ++v) {
+    for (const double bad : {nan, inf, -inf}) {
+      Conservative<2> q = ordinary;
+      (v == 0 ? q.rho : v == 3 ? q.E : q.m[v - 1]) = bad;
+      CHECK_FALSE(clearly_physical(q));
+    }
+  }
+  CHECK_FALSE(clearly_physical(Conservative<2>{0.0, {0.0, 0.0}, 1.0}));
+  CHECK_FALSE(clearly_physical(Conservative<2>{1.0, {1.0, 0.0}, 0.5}));
+}
