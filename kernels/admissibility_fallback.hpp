@@ -66,8 +66,7 @@ struct AdmissibilityFallback {
 ///        `patch_parameters(entry_patch(b))` of each boundary entry b (shared, not copied).
 template <int Dim, class ExecSpace>
 AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
-    Index node_count,
-    const Kokkos::View<const int*, typename ExecSpace::memory_space>& entry_patch,
+    Index node_count, const Kokkos::View<const int*, typename ExecSpace::memory_space>& entry_patch,
     const Kokkos::View<const BoundaryParameters<Dim>*, typename ExecSpace::memory_space>&
         patch_parameters) {
   AdmissibilityFallback<Dim, ExecSpace> f;
@@ -88,12 +87,11 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
 ///        w.residual; w.edge_flux keeps the stage's fluxes. Returns how many nodes had their
 ///        edges replaced.
 template <int Dim, class ExecSpace>
-Index apply_admissibility_fallback(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
-                                   const FlowWorkspace<Dim, ExecSpace>& w,
-                                   const AdmissibilityFallback<Dim, ExecSpace>& fallback,
-                                   const Kokkos::View<const int*, typename ExecSpace::memory_space>&
-                                       blanking,
-                                   const IdealGas& gas, double b, double c, double global_dt) {
+Index apply_admissibility_fallback(
+    const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const FlowWorkspace<Dim, ExecSpace>& w,
+    const AdmissibilityFallback<Dim, ExecSpace>& fallback,
+    const Kokkos::View<const int*, typename ExecSpace::memory_space>& blanking, const IdealGas& gas,
+    double b, double c, double global_dt) {
   constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto prim = w.primitive;
@@ -121,16 +119,15 @@ Index apply_admissibility_fallback(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   const auto affected = fallback.affected;
   const bool has_blanking = blanking.extent(0) > 0;
   const Index n = mesh.node_count;
-  const auto computed = KOKKOS_LAMBDA(const Index i) {
-    return !has_blanking || blanking(i) == 0;
-  };
+  const auto computed = KOKKOS_LAMBDA(const Index i) { return !has_blanking || blanking(i) == 0; };
   // The state the replaced fluxes are evaluated at (see the file comment).
   const auto state = KOKKOS_LAMBDA(const Index i) {
     return from_start ? to_primitive(load_conservative<Dim>(u0, i), gas)
                       : load_primitive<Dim>(prim, i);
   };
   const auto fails = KOKKOS_LAMBDA(const Index i) {
-    return status(i) == 0 && computed(i) && !is_physical(to_primitive(load_conservative<Dim>(u, i), gas));
+    return status(i) == 0 && computed(i) &&
+           !is_physical(to_primitive(load_conservative<Dim>(u, i), gas));
   };
 
   Index total = 0;
@@ -214,11 +211,11 @@ Index apply_admissibility_fallback(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
               const Index entry = node_boundary_entries(p);
               Vector<Dim> normal;
               for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(entry, k);
-              const Conservative<Dim> f =
-                  boundary_flux(patch_parameters(entry_patch(entry)), wi, normal, gas,
-                                boundary_face_speeds(entry));
+              const Conservative<Dim> f = boundary_flux(patch_parameters(entry_patch(entry)), wi,
+                                                        normal, gas, boundary_face_speeds(entry));
               change[0] += f.rho - boundary_flux_view(entry, 0);
-              for (int k = 0; k < Dim; ++k) change[1 + k] += f.m[k] - boundary_flux_view(entry, 1 + k);
+              for (int k = 0; k < Dim; ++k)
+                change[1 + k] += f.m[k] - boundary_flux_view(entry, 1 + k);
               change[nvar - 1] += f.E - boundary_flux_view(entry, nvar - 1);
               any = true;
             }

@@ -21,8 +21,8 @@
 #include <cstring>
 #include <limits>
 #include <random>
-#include <tuple>
 #include <set>
+#include <tuple>
 #include <vector>
 
 using namespace redyn::kernels;
@@ -61,8 +61,8 @@ Primitive<Dim> expansion_state(const std::array<double, Dim>& x, double scale, c
 }
 
 struct StageResult {
-  Index non_physical = 0;  ///< update_stage's count
-  Index redone = 0;        ///< apply_admissibility_fallback's count
+  Index non_physical = 0;         ///< update_stage's count
+  Index redone = 0;               ///< apply_admissibility_fallback's count
   std::vector<double> fallback;   ///< U after the fallback
   std::vector<double> reference;  ///< U of the from-scratch evaluation
   std::vector<double> magnitude;  ///< per value, sum of |terms| of its update (round-off scale)
@@ -148,12 +148,14 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
     return from_start ? to_primitive(load_conservative<Dim>(u0, i), gas)
                       : load_primitive<Dim>(prim, i);
   };
+  const auto unpack = [](const Conservative<Dim>& q, double* f) {
+    f[0] = q.rho;
+    for (int k = 0; k < Dim; ++k) f[1 + k] = q.m[k];
+    f[nvar - 1] = q.E;
+  };
   std::vector<double> us(n * nvar);
   for (Index i = 0; i < m.node_count; ++i) {
-    const Conservative<Dim> q = to_conservative(load_primitive<Dim>(prim, i), gas);
-    us[i * nvar] = q.rho;
-    for (int k = 0; k < Dim; ++k) us[i * nvar + 1 + k] = q.m[k];
-    us[i * nvar + nvar - 1] = q.E;
+    unpack(to_conservative(load_primitive<Dim>(prim, i), gas), &us[i * nvar]);
   }
   std::vector<bool> replaced(n, false);
   std::vector<double> u(n * nvar), magnitude(n * nvar);
@@ -171,10 +173,7 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
       if (replaced[i] || replaced[j]) {
         Vector<Dim> normal;
         for (int k = 0; k < Dim; ++k) normal[k] = normals(e, k);
-        const Conservative<Dim> h = HllcFlux{}(state(i), state(j), normal, gas);
-        f[0] = h.rho;
-        for (int k = 0; k < Dim; ++k) f[1 + k] = h.m[k];
-        f[nvar - 1] = h.E;
+        unpack(HllcFlux{}(state(i), state(j), normal, gas), f);
       } else {
         for (int v = 0; v < nvar; ++v) f[v] = edge_flux(e, v);
       }
@@ -187,10 +186,7 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
       if (from_start && replaced[i]) {
         Vector<Dim> normal;
         for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(q, k);
-        const Conservative<Dim> h = boundary_flux(outflow.parameters, state(i), normal, gas);
-        f[0] = h.rho;
-        for (int k = 0; k < Dim; ++k) f[1 + k] = h.m[k];
-        f[nvar - 1] = h.E;
+        unpack(boundary_flux(outflow.parameters, state(i), normal, gas), f);
       } else {
         for (int v = 0; v < nvar; ++v) f[v] = boundary_flux_host(q, v);
       }
@@ -315,8 +311,10 @@ TEST_CASE("The fallback gives the same bits on Serial and the default space", "[
   REQUIRE(a3.redone > 0);
   CHECK(a2.redone == b2.redone);
   CHECK(a3.redone == b3.redone);
-  CHECK(std::memcmp(a2.fallback.data(), b2.fallback.data(), a2.fallback.size() * sizeof(double)) == 0);
-  CHECK(std::memcmp(a3.fallback.data(), b3.fallback.data(), a3.fallback.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(a2.fallback.data(), b2.fallback.data(), a2.fallback.size() * sizeof(double)) ==
+        0);
+  CHECK(std::memcmp(a3.fallback.data(), b3.fallback.data(), a3.fallback.size() * sizeof(double)) ==
+        0);
 }
 
 TEST_CASE("Where every update is physical nothing changes", "[fallback]") {
@@ -362,7 +360,8 @@ TEST_CASE("The stage update's screen passes only states to_primitive keeps physi
     if (!std::isfinite(q.E)) continue;
     if (clearly_physical(q)) {
       ++passed;
-      INFO("rho " << q.rho << " m " << q.m[0] << " " << q.m[1] << " " << q.m[2] << " E " << q.E << " relative " << relative << " p " << to_primitive(q, gas).p);
+      INFO("rho " << q.rho << " m " << q.m[0] << " " << q.m[1] << " " << q.m[2] << " E " << q.E
+                  << " relative " << relative << " p " << to_primitive(q, gas).p);
       REQUIRE(is_physical(to_primitive(q, gas)));
     }
     if (std::abs(relative) < 1e-12 && relative > 0.0) ++near;
