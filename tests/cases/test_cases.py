@@ -643,8 +643,9 @@ NACA_REFERENCE = {"naca0012_m08.yaml": {"CL": (0.3513, 0.02), "CD": (0.0225, 0.0
 SPURIOUS_DRAG_LIMIT = {"naca0012_m05.yaml": 5e-4}
 
 
-def naca(case, mach):
-    """A NACA 0012 case run to its convergence criterion: outputs complete and consistent, the
+def naca(case, mach, wall_nodes=288):
+    """A NACA 0012 case run to its convergence criterion: outputs complete and consistent (one
+    surface row per wall node of the case's mesh: 288 at level medium, 144 at coarse), the
     residual dropped as the case asks, the stagnation pressure within 2% of exact, and the loads
     against the grid-converged reference (NACA_REFERENCE, relative tolerances) or, subcritical,
     the drag below SPURIOUS_DRAG_LIMIT."""
@@ -662,7 +663,7 @@ def naca(case, mach):
         check(int(rows[-1]["step"]) == summary["iterations"] and "res_rho" in rows[0] and "CL" in rows[0],
               f"history.csv: {len(rows)} rows up to step {rows[-1]['step']}")
         surface = co.surface(out)
-        check(len(surface) == 288, f"surface.csv: {len(surface)} wall nodes (288)")
+        check(len(surface) == wall_nodes, f"surface.csv: {len(surface)} wall nodes ({wall_nodes})")
         cp = max(float(r["cp"]) for r in surface)
         exact = stagnation_cp(mach)
         check(abs(cp / exact - 1) <= 0.02, f"stagnation Cp {cp:.4f} vs {exact:.4f} (2%)")
@@ -946,7 +947,7 @@ tests = {"sod": sod, "freestream_3d": freestream_3d, "ramp_m20": ramp_m20,
          "naca0012_pitch": naca0012_pitch, "naca0012_forced_hinge": naca0012_forced_hinge,
          "naca0012_m05": naca("naca0012_m05.yaml", 0.5),
          "naca0012_m08": naca("naca0012_m08.yaml", 0.8),
-         "naca0012_m20_a20": naca("naca0012_m20_a20.yaml", 20.0),
+         "naca0012_m20_a20": naca("naca0012_m20_a20.yaml", 20.0, wall_nodes=144),
          "cylinder_m8": cylinder_m8, "vortex": vortex,
          "theodorsen_naca0012_qc": theodorsen("theodorsen_naca0012_qc.yaml", -0.5),
          "theodorsen_naca0012_le": theodorsen("theodorsen_naca0012_le.yaml", -1.0),
