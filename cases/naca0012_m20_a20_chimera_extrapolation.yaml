@@ -19,9 +19,9 @@ freestream: {mach: 20, alpha_deg: 20}
 # First-order HLLC: with cases/naca0012_m20_a20.yaml's numerics (AUSM+-up, second order after
 # 500 steps) this flow diverged on the single grid at step 213 (leeward expansion, x = 0.067),
 # and HLLC/Roe at second order at step 501 near the trailing edge (commit 86ed6bb). Since the
-# a-posteriori fallback (numerics.a_posteriori_fallback) those runs finish, but stall at about
-# 2 orders with an unsteady stagnation region (docs/design.md); the comparison of the couplings
-# keeps the first-order run, whose surface solution it compares to round-off.
+# a-posteriori fallback (numerics.a_posteriori_fallback) those runs finish, and the single-grid
+# case converges with its limiter frozen (docs/design.md); the comparison of the couplings keeps
+# the first-order run, whose surface solution it compares to round-off.
 numerics: {flux: hllc, order: 1}
 # A fixed step count for all four methods (the single grid drops about 3 orders in 3000 steps
 # and stalls): residual_drop_orders is out of reach on purpose.

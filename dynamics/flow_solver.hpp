@@ -157,6 +157,9 @@ class FlowSolver {
   bool gradients_current() const { return m_gradients_current; }
 
   /// \brief Keeps the current limiter values from now on (true) or recomputes them (false).
+  ///        Frozen, the a-posteriori fallback is persistent too (a node it redoes keeps its
+  ///        replaced fluxes: kernels/admissibility_fallback.hpp), so that the scheme stops
+  ///        switching and a steady residual can converge.
   void freeze_limiter(bool frozen) { m_limiter_frozen = frozen; }
   /// \brief The node limiter values are 1 throughout (limiter none, or van Albada's limiting
   ///        per edge): set at construction, not recomputed per residual.
@@ -214,16 +217,20 @@ class FlowSolver {
   /// \brief U = a U0 + b U - c dt R / V, dt the global step (> 0) or the local ones (0).
   ///        Where the new state is not physical, the a-posteriori fallback redoes the update
   ///        with first-order HLLC fluxes (numerics.a_posteriori_fallback); a node still not
-  ///        physical then stops the run (DivergenceError) at this stage. Returns the nodes the
-  ///        fallback redid.
+  ///        physical then stops the run (DivergenceError) at this stage. Once the limiter is
+  ///        frozen the fallback is persistent (freeze_limiter()). Returns the nodes the fallback
+  ///        redid.
   Index update_stage(double a, double b, double c, double dt) {
     const Index suspect = kernels::update_stage(m_mesh, m_work, a, b, c, dt);
-    if (suspect == 0) return 0;
+    const bool persistent = m_limiter_frozen && m_case.numerics.a_posteriori_fallback;
+    if (suspect == 0 && !(persistent && m_fallback_kept)) return 0;
     Index redone = 0;
     if (m_case.numerics.a_posteriori_fallback) {
       redone = kernels::apply_admissibility_fallback(m_mesh, m_work, m_fallback, m_blanking, m_gas,
-                                                     b, c, dt);
+                                                     b, c, dt, persistent);
+      m_fallback_kept = m_fallback_kept || (persistent && redone > 0);
     }
+    if (suspect == 0 && redone == 0) return 0;
     check_state();
     return redone;
   }
@@ -302,7 +309,10 @@ class FlowSolver {
         evaluate_residual(cfl, !(dt > 0.0));
       }
       if (hooks.stage_loads) hooks.stage_loads(s);
-      report.fallback_nodes += update_stage(stages[s][0], stages[s][1], stages[s][2], dt);
+      const Index redone = update_stage(stages[s][0], stages[s][1], stages[s][2], dt);
+      report.fallback_nodes += redone;
+      // The residual of the operator the step applies: with the fallback's replaced fluxes.
+      if (s == 0 && redone > 0) report.residual = residual_norms();
     }
     check_state();
     report.first_order_edges = fallback_edges();
@@ -328,6 +338,11 @@ class FlowSolver {
       if (s > 0) evaluate_residual(cfl, false);
       report.fallback_nodes += update_stage(1.0, 0.0, alpha[s], 0.0);
     }
+    // Where the fallback acted, the residual of U0 is not that of the operator the step
+    // applied: a node it redoes at every step holds its scheme's residual there for ever. The
+    // last stage's residual (with the replaced fluxes) is: U = U0 - dt R / V, so U stops
+    // changing exactly when it vanishes.
+    if (report.fallback_nodes > 0) report.residual = residual_norms();
     check_state();
     report.first_order_edges = fallback_edges();
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
@@ -968,6 +983,7 @@ class FlowSolver {
   kernels::DeterministicSum<nvar, ExecSpace> m_node_sum;
   kernels::DeterministicSum<6, ExecSpace> m_load_sum;
   kernels::AdmissibilityFallback<Dim, ExecSpace> m_fallback;
+  bool m_fallback_kept = false;  ///< the persistent fallback holds nodes
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;

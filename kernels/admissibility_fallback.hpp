@@ -31,7 +31,15 @@
 ///        The correction can make a neighbour non-physical in turn: passes repeat over the
 ///        nodes the last pass touched until none fails anew (at most max_passes). A node that
 ///        is still not physical with all its edges replaced is left for the solver's state
-///        check to report. Deterministic: node lists come from scans, the flags from integer
+///        check to report.
+///
+///        Persistent (steady runs once the limiter is frozen, numerics.freeze_limiter_after): a
+///        node redone once keeps the replaced fluxes at every later stage, found at the first
+///        pass whether or not its update fails. A node that fails at one stage and not at the
+///        next makes the operator switch from step to step, and the residual then stalls (the
+///        NACA 0012 at Mach 20: 3.5 orders, with 20-28 nodes redone at every step).
+///
+///        Deterministic: node lists come from scans, the flags from integer
 ///        stores whose result does not depend on their order, and every node sums its own
 ///        replaced edges in its edge order.
 
@@ -56,6 +64,8 @@ struct AdmissibilityFallback {
   Kokkos::View<Index*, memory_space> replaced;
   /// The nodes touching an edge replaced in the current pass, ascending.
   Kokkos::View<Index*, memory_space> affected;
+  /// Per node: 1 once a persistent call redid it (its fluxes are replaced from then on).
+  Kokkos::View<int*, memory_space> persistent;
   /// The boundary conditions, for the boundary fluxes of U0: entry -> patch -> parameters.
   Kokkos::View<const int*, memory_space> entry_patch;
   Kokkos::View<const BoundaryParameters<Dim>*, memory_space> patch_parameters;
@@ -76,6 +86,7 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
   f.touched = decltype(f.touched)("fallback::touched", node_count);
   f.replaced = decltype(f.replaced)("fallback::replaced", node_count);
   f.affected = decltype(f.affected)("fallback::affected", node_count);
+  f.persistent = decltype(f.persistent)("fallback::persistent", node_count);
   return f;
 }
 
@@ -84,14 +95,15 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
 ///        w.stage_start, U_s the state of w.primitive). Nodes with a
 ///        non-zero `blanking` entry (classical Chimera holes and fringes; an empty View: none)
 ///        are neither checked nor corrected, as their residual is zero. Also adds the change to
-///        w.residual; w.edge_flux keeps the stage's fluxes. Returns how many nodes had their
-///        edges replaced.
+///        w.residual; w.edge_flux keeps the stage's fluxes. With `persistent`, the nodes redone
+///        before in persistent calls are redone again, and this call's are added to them (see
+///        the file comment). Returns how many nodes had their edges replaced.
 template <int Dim, class ExecSpace>
 Index apply_admissibility_fallback(
     const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const FlowWorkspace<Dim, ExecSpace>& w,
     const AdmissibilityFallback<Dim, ExecSpace>& fallback,
     const Kokkos::View<const int*, typename ExecSpace::memory_space>& blanking, const IdealGas& gas,
-    double b, double c, double global_dt) {
+    double b, double c, double global_dt, bool persistent = false) {
   constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto prim = w.primitive;
@@ -117,6 +129,7 @@ Index apply_admissibility_fallback(
   const auto touched = fallback.touched;
   const auto replaced = fallback.replaced;
   const auto affected = fallback.affected;
+  const auto kept = fallback.persistent;
   const bool has_blanking = blanking.extent(0) > 0;
   const Index n = mesh.node_count;
   const auto computed = KOKKOS_LAMBDA(const Index i) { return !has_blanking || blanking(i) == 0; };
@@ -127,7 +140,8 @@ Index apply_admissibility_fallback(
   };
   const auto fails = KOKKOS_LAMBDA(const Index i) {
     return status(i) == 0 && computed(i) &&
-           !is_physical(to_primitive(load_conservative<Dim>(u, i), gas));
+           ((persistent && kept(i) != 0) ||
+            !is_physical(to_primitive(load_conservative<Dim>(u, i), gas)));
   };
 
   Index total = 0;
@@ -233,8 +247,10 @@ Index apply_admissibility_fallback(
         KOKKOS_LAMBDA(const Index q) { status(replaced(first + q)) = 1; });
   }
   small_parallel_for<ExecSpace>(
-      REDYN_LABEL("fallback::reset"), total,
-      KOKKOS_LAMBDA(const Index q) { status(replaced(q)) = 0; });
+      REDYN_LABEL("fallback::reset"), total, KOKKOS_LAMBDA(const Index q) {
+        status(replaced(q)) = 0;
+        if (persistent) kept(replaced(q)) = 1;
+      });
   return total;
 }
 

@@ -6,7 +6,8 @@
 // after pass, with the same nodes replaced (also where a correction makes a neighbour fail, past
 // the positivity bound); with a global step it conserves to round-off; the same bits on Serial
 // and the default space; nothing changes where every node is physical; the stage update's
-// division-free screen never passes a state whose computed pressure is not positive.
+// division-free screen never passes a state whose computed pressure is not positive; a persistent
+// fallback keeps replacing the nodes it redid.
 #include "kernels/admissibility_fallback.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/reconstruction.hpp"
@@ -71,15 +72,20 @@ struct StageResult {
   std::size_t reference_replaced = 0;
   int reference_passes = 0;
   bool all_physical = false;
+  std::vector<bool> reference_set;  ///< the nodes the reference replaced
+  std::vector<bool> kept;           ///< the fallback's persistent flags after the call
 };
 
 /// One stage U = a U0 + b U_s - c dt R(U_s) / V with first-order Roe fluxes and supersonic
 /// outflow boundaries, dt global (cfl times the smallest local step) or local, then the fallback;
 /// and the reference: the replaced-node set grown pass after pass as the file comment says, the
-/// update evaluated from scratch on the host with the replaced fluxes.
+/// update evaluated from scratch on the host with the replaced fluxes. `persistent` calls the
+/// fallback so, with the persistent flags `kept` of earlier calls (the reference replaces those
+/// nodes at its first pass).
 template <int Dim, class ExecSpace>
 StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, double c, double cfl,
-                      bool global_step, const Core& core = {}) {
+                      bool global_step, const Core& core = {}, bool persistent = false,
+                      const std::vector<bool>& kept = {}) {
   using Memory = typename ExecSpace::memory_space;
   constexpr int nvar = Dim + 2;
   const auto m = device_mesh<Dim, ExecSpace>(p);
@@ -122,13 +128,18 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   }
   const AdmissibilityFallback<Dim, ExecSpace> fallback =
       make_admissibility_fallback<Dim, ExecSpace>(m.node_count, entry_patch, parameters);
+  if (!kept.empty()) {
+    auto h = Kokkos::create_mirror_view(fallback.persistent);
+    for (Index i = 0; i < m.node_count; ++i) h(i) = kept[i] ? 1 : 0;
+    Kokkos::deep_copy(fallback.persistent, h);
+  }
 
   StageResult result;
   result.non_physical = update_stage(m, w, a, b, c, dt);
   // A copy (to_host() returns the View itself where the space's memory is the host's).
   auto plain = Kokkos::create_mirror(Kokkos::HostSpace(), w.conservative);
   Kokkos::deep_copy(plain, w.conservative);
-  result.redone = apply_admissibility_fallback(m, w, fallback, {}, gas, b, c, dt);
+  result.redone = apply_admissibility_fallback(m, w, fallback, {}, gas, b, c, dt, persistent);
   const auto after = to_host(w.conservative);
 
   // The reference on the host.
@@ -212,7 +223,8 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   for (int pass = 0; pass < fallback.max_passes; ++pass) {
     std::vector<Index> fresh;
     for (Index i = 0; i < m.node_count; ++i) {
-      if (!replaced[i] && !physical(i)) fresh.push_back(i);
+      const bool sticky = persistent && pass == 0 && !kept.empty() && kept[i];
+      if (!replaced[i] && (sticky || !physical(i))) fresh.push_back(i);
     }
     if (fresh.empty()) break;
     for (const Index i : fresh) replaced[i] = true;
@@ -232,6 +244,9 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
     }
   }
   result.reference = u;
+  result.reference_set = replaced;
+  const auto flags = to_host(fallback.persistent);
+  for (Index i = 0; i < m.node_count; ++i) result.kept.push_back(flags(i) != 0);
   result.magnitude = magnitude;
   return result;
 }
@@ -381,4 +396,23 @@ TEST_CASE("The stage update's screen passes only states to_primitive keeps physi
   }
   CHECK_FALSE(clearly_physical(Conservative<2>{0.0, {0.0, 0.0}, 1.0}));
   CHECK_FALSE(clearly_physical(Conservative<2>{1.0, {1.0, 0.0}, 0.5}));
+}
+
+TEST_CASE("A persistent fallback keeps replacing the nodes it redid", "[fallback]") {
+  // Stage A fails and is redone persistently: the flags are exactly the nodes redone. Stage B is
+  // a benign flow on the same mesh: nothing fails, yet with the flags of A the persistent call
+  // redoes A's nodes, as the from-scratch update with them replaced; without persistence, none.
+  const auto p = prepared_mesh("rectangle(nx=24,ny=24,type=mixed)", 0.3);
+  const StageResult a = run_stage<2, Space>(p, 1.0, 0.0, 1.0, 0.9, false, Core{}, true);
+  REQUIRE(a.redone > 0);
+  CHECK(a.kept == a.reference_set);
+  const Core benign{0.5, 0.5, 0.25};
+  const StageResult b = run_stage<2, Space>(p, 1.0, 0.0, 1.0, 0.9, false, benign, true, a.kept);
+  REQUIRE(b.non_physical == 0);
+  CHECK(b.redone == a.redone);
+  CHECK(static_cast<std::size_t>(b.redone) == b.reference_replaced);
+  CHECK(largest_relative_difference(b) <= 1e-13);
+  CHECK(b.kept == a.kept);
+  const StageResult c = run_stage<2, Space>(p, 1.0, 0.0, 1.0, 0.9, false, benign, false, a.kept);
+  CHECK(c.redone == 0);
 }
