@@ -39,9 +39,9 @@
 ///        next makes the operator switch from step to step, and the residual then stalls (the
 ///        NACA 0012 at Mach 20: 3.5 orders, with 20-28 nodes redone at every step).
 ///
-///        Deterministic: node lists come from scans, the flags from integer
-///        stores whose result does not depend on their order, and every node sums its own
-///        replaced edges in its edge order.
+///        Deterministic: node lists come from scans, the flags from integer stores whose result
+///        does not depend on their order, and every node sums its own replaced edges in its
+///        edge order.
 
 #include "kernels/boundary_flux.hpp"
 #include "kernels/flow_workspace.hpp"
@@ -90,13 +90,13 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
   return f;
 }
 
-/// \brief After update_stage(mesh, w, a, b, c, global_dt) found non-physical nodes: replaces
-///        their edges' fluxes and corrects the updates (see the file comment; U0 is
-///        w.stage_start, U_s the state of w.primitive). Nodes with a
-///        non-zero `blanking` entry (classical Chimera holes and fringes; an empty View: none)
+/// \brief After update_stage(mesh, w, a, b, c, global_dt) found nodes that may not be
+///        physical: replaces the fluxes of the failing nodes' edges and corrects the updates
+///        (see the file comment; U0 is w.stage_start, U_s the state of w.primitive). Nodes with
+///        a non-zero `blanking` entry (classical Chimera holes and fringes; an empty View: none)
 ///        are neither checked nor corrected, as their residual is zero. Also adds the change to
 ///        w.residual; w.edge_flux keeps the stage's fluxes. With `persistent`, the nodes redone
-///        before in persistent calls are redone again, and this call's are added to them (see
+///        in earlier persistent calls are redone again, and this call's are added to them (see
 ///        the file comment). Returns how many nodes had their edges replaced.
 template <int Dim, class ExecSpace>
 Index apply_admissibility_fallback(
