@@ -222,16 +222,15 @@ class FlowSolver {
   ///        redid.
   Index update_stage(double a, double b, double c, double dt) {
     const Index suspect = kernels::update_stage(m_mesh, m_work, a, b, c, dt);
-    const bool persistent = m_limiter_frozen && m_case.numerics.a_posteriori_fallback;
+    const bool fallback = m_case.numerics.a_posteriori_fallback;
+    const bool persistent = fallback && m_limiter_frozen;
     if (suspect == 0 && !(persistent && m_fallback_kept)) return 0;
-    Index redone = 0;
-    if (m_case.numerics.a_posteriori_fallback) {
-      redone = kernels::apply_admissibility_fallback(m_mesh, m_work, m_fallback, m_blanking, m_gas,
-                                                     b, c, dt, persistent);
-      m_fallback_kept = m_fallback_kept || (persistent && redone > 0);
-    }
-    if (suspect == 0 && redone == 0) return 0;
-    check_state();
+    const Index redone =
+        fallback ? kernels::apply_admissibility_fallback(m_mesh, m_work, m_fallback, m_blanking,
+                                                         m_gas, b, c, dt, persistent)
+                 : 0;
+    if (persistent && redone > 0) m_fallback_kept = true;
+    if (suspect > 0 || redone > 0) check_state();
     return redone;
   }
 

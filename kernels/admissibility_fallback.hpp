@@ -65,7 +65,7 @@ struct AdmissibilityFallback {
   /// The nodes touching an edge replaced in the current pass, ascending.
   Kokkos::View<Index*, memory_space> affected;
   /// Per node: 1 once a persistent call redid it (its fluxes are replaced from then on).
-  Kokkos::View<int*, memory_space> persistent;
+  Kokkos::View<int*, memory_space> kept;
   /// The boundary conditions, for the boundary fluxes of U0: entry -> patch -> parameters.
   Kokkos::View<const int*, memory_space> entry_patch;
   Kokkos::View<const BoundaryParameters<Dim>*, memory_space> patch_parameters;
@@ -86,7 +86,7 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
   f.touched = decltype(f.touched)("fallback::touched", node_count);
   f.replaced = decltype(f.replaced)("fallback::replaced", node_count);
   f.affected = decltype(f.affected)("fallback::affected", node_count);
-  f.persistent = decltype(f.persistent)("fallback::persistent", node_count);
+  f.kept = decltype(f.kept)("fallback::kept", node_count);
   return f;
 }
 
@@ -129,7 +129,7 @@ Index apply_admissibility_fallback(
   const auto touched = fallback.touched;
   const auto replaced = fallback.replaced;
   const auto affected = fallback.affected;
-  const auto kept = fallback.persistent;
+  const auto kept = fallback.kept;
   const bool has_blanking = blanking.extent(0) > 0;
   const Index n = mesh.node_count;
   const auto computed = KOKKOS_LAMBDA(const Index i) { return !has_blanking || blanking(i) == 0; };

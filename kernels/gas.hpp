@@ -91,19 +91,21 @@ KOKKOS_INLINE_FUNCTION bool is_physical(const Primitive<Dim>& w) {
   return ok;
 }
 
-/// \brief A division-free screen for is_physical(to_primitive(q)): true when rho, E and
-///        2 rho E are finite and above 1e-290 (clear of the subnormal range, where relative
-///        rounding is lost) and 2 rho E exceeds |m|^2 by a relative margin (1e-12) far above the
-///        rounding of to_primitive(), so that the pressure and velocity it computes are finite and
-///        the pressure positive. False does not mean non-physical (is_physical() decides); the
-///        stage update counts with this screen, which keeps its loop free of divisions.
+/// \brief A division-free screen for is_physical(to_primitive(q)): true when rho and E are
+///        finite, rho, E and 2 rho E are above 1e-290 (clear of the subnormal range, where
+///        relative rounding is lost) and 2 rho E exceeds |m|^2 by a relative margin (1e-12) far
+///        above the rounding of to_primitive(), so that the pressure and velocity it computes are
+///        finite and the pressure positive. False does not mean non-physical (is_physical()
+///        decides); the stage update counts with this screen, which keeps its loop free of
+///        divisions.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION bool clearly_physical(const Conservative<Dim>& q) {
+  // Comparisons only (false for NaN; `largest` is DBL_MAX), so that the stage update's loop
+  // vectorises.
   constexpr double smallest = 1e-290;
+  constexpr double largest = 1.7976931348623157e308;
   double m2 = 0.0;
   for (int k = 0; k < Dim; ++k) m2 += q.m[k] * q.m[k];
-  // Comparisons only (false for NaN), so that the stage update's loop vectorises.
-  constexpr double largest = 1.7976931348623157e308;
   const double two_rho_e = 2.0 * q.rho * q.E;
   return (q.rho > smallest) & (q.rho <= largest) & (q.E > smallest) & (q.E <= largest) &
          (two_rho_e > smallest) & (two_rho_e > m2 * (1.0 + 1e-12));

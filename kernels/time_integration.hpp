@@ -35,6 +35,7 @@ Index update_stage(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
       REDYN_LABEL("kernels::update_stage"), mesh.node_count, KOKKOS_LAMBDA(const Index i) {
         const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
         const double scale = c * dt / volumes(i);
+        // The new state in registers, stored and screened from there (not read back).
         Conservative<Dim> q;
         q.rho = a * u0(i, 0) + b * u(i, 0) - scale * r(i, 0);
         for (int k = 0; k < Dim; ++k) {

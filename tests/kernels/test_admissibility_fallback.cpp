@@ -129,9 +129,9 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   const AdmissibilityFallback<Dim, ExecSpace> fallback =
       make_admissibility_fallback<Dim, ExecSpace>(m.node_count, entry_patch, parameters);
   if (!kept.empty()) {
-    auto h = Kokkos::create_mirror_view(fallback.persistent);
+    auto h = Kokkos::create_mirror_view(fallback.kept);
     for (Index i = 0; i < m.node_count; ++i) h(i) = kept[i] ? 1 : 0;
-    Kokkos::deep_copy(fallback.persistent, h);
+    Kokkos::deep_copy(fallback.kept, h);
   }
 
   StageResult result;
@@ -245,7 +245,7 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   }
   result.reference = u;
   result.reference_set = replaced;
-  const auto flags = to_host(fallback.persistent);
+  const auto flags = to_host(fallback.kept);
   for (Index i = 0; i < m.node_count; ++i) result.kept.push_back(flags(i) != 0);
   result.magnitude = magnitude;
   return result;
