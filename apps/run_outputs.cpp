@@ -96,6 +96,7 @@ nlohmann::ordered_json summary_json(const dynamics::FlowCase& c, int dimension, 
   if (!r.error.empty()) j["error"] = r.error;
   j["positivity_fallbacks"] = r.positivity_fallbacks;
   j["a_posteriori_fallbacks"] = r.a_posteriori_fallbacks;
+  j["a_posteriori_vacuum_floors"] = r.a_posteriori_vacuum_floors;
   j["wall_seconds"] = r.wall_seconds;
   j["nodes"] = r.nodes;
   j["edges"] = edges;

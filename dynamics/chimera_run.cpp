@@ -431,6 +431,10 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       record.defect_energy = defect[Dim + 1];
       result.positivity_fallbacks += report.first_order_edges;
       result.a_posteriori_fallbacks += report.fallback_nodes;
+      result.a_posteriori_vacuum_floors = 0;
+      for (std::size_t g = 0; g < grids; ++g) {
+        result.a_posteriori_vacuum_floors += flow.grid(g).vacuum_floors();
+      }
       const double drop = relative_residuals(record, first_residual);
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         // The grid and node with the largest density residual per unit volume.

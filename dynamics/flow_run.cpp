@@ -255,6 +255,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       }
       result.positivity_fallbacks += report.first_order_edges;
       result.a_posteriori_fallbacks += report.fallback_nodes;
+      result.a_posteriori_vacuum_floors = solver.vacuum_floors();
       const double drop = relative_residuals(record, first_residual);
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         throw DivergenceError(residual_growth_message(

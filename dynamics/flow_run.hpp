@@ -118,6 +118,7 @@ struct RunResult {
   std::string stop_reason;
   long long positivity_fallbacks = 0;    ///< sum over steps of the safeguard's first-order edges
   long long a_posteriori_fallbacks = 0;  ///< sum over steps of the stage updates redone
+  long long a_posteriori_vacuum_floors = 0;  ///< of those, the ones given the vacuum floor
   std::string error;  ///< divergence message when the run stopped on a non-physical state
   double freestream_pressure = 0.0;  ///< p_inf, for Cp = (p - p_inf) / q_ref
   double dynamic_pressure = 0.0;  ///< q_ref = rho V^2 / 2 (p_inf when the free stream is at rest)

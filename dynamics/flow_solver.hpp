@@ -225,10 +225,12 @@ class FlowSolver {
     const bool fallback = m_case.numerics.a_posteriori_fallback;
     const bool persistent = fallback && m_limiter_frozen;
     if (suspect == 0 && !(persistent && m_fallback_kept)) return 0;
-    const Index redone =
+    const kernels::FallbackCounts counts =
         fallback ? kernels::apply_admissibility_fallback(m_mesh, m_work, m_fallback, m_blanking,
-                                                         m_gas, b, c, dt, persistent)
-                 : 0;
+                                                         m_gas, a, b, c, dt, persistent)
+                 : kernels::FallbackCounts{};
+    const Index redone = counts.redone;
+    m_vacuum_floors += counts.floored;
     if (persistent && redone > 0) m_fallback_kept = true;
     if (suspect > 0 || redone > 0) check_state();
     return redone;
@@ -689,6 +691,10 @@ class FlowSolver {
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
   }
 
+  /// \brief Node updates the a-posteriori fallback gave the vacuum floor so far
+  ///        (kernels::floor_rounding_vacuum()).
+  long long vacuum_floors() const { return m_vacuum_floors; }
+
   /// \brief The load patches' boundary entries, as [begin, end) ranges of the device arrays.
   const std::vector<std::array<Index, 2>>& load_ranges() const { return m_load_ranges; }
 
@@ -982,7 +988,8 @@ class FlowSolver {
   kernels::DeterministicSum<nvar, ExecSpace> m_node_sum;
   kernels::DeterministicSum<6, ExecSpace> m_load_sum;
   kernels::AdmissibilityFallback<Dim, ExecSpace> m_fallback;
-  bool m_fallback_kept = false;  ///< the persistent fallback holds nodes
+  bool m_fallback_kept = false;   ///< the persistent fallback holds nodes
+  long long m_vacuum_floors = 0;  ///< node updates the fallback gave the vacuum floor
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;

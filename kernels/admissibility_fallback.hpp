@@ -5,33 +5,48 @@
 ///        its physical admissibility detection and first order as the last scheme of the
 ///        cascade. After the stage update, every node whose new state is not physical (not
 ///        finite, density or pressure <= 0: is_physical()) gets first-order HLLC fluxes of the
-///        stage's node states on all its edges, and each node touching such an edge has its
-///        update corrected by the change of its residual:
+///        stage's node states on all its edges, and its boundary faces the patch's flux of its
+///        own state. Its update is rebuilt from the stage's input states with that residual,
 ///
-///     U_i <- U_i - c dt_i / V_i sum_{replaced e of i} s_ie (F'_e - F_e),
+///     U_i = a U0_i + b U_s,i - c dt_i / V_i R'_i,
 ///
-///        which is the stage's update with the replaced fluxes (to round-off) without keeping
-///        the stage's input state. Each replaced flux enters both its nodes with opposite signs,
-///        so the fallback conserves exactly. HLLC with the Einfeldt-Batten wave speeds is
+///        and each neighbour touching a replaced edge has its update corrected by the change of
+///        its residual,
+///
+///     U_j <- U_j - c dt_j / V_j sum_{replaced e of j} s_je (F'_e - F_e).
+///
+///        Each replaced flux enters both its nodes with opposite signs, so the fallback
+///        conserves exactly (but for the boundary faces of the failing nodes). A failing node is
+///        rebuilt rather than corrected because its stage update may hold nothing of it but
+///        rounding: a near-vacuum node beside dense gas whose reconstructed face states carry
+///        that gas past it has fluxes many orders larger than its content, which cancel to
+///        their rounding (the wake of the NACA 0012 at Mach 20 on the medium mesh: density
+///        1e-20 beside 3, fluxes of 1e-3). HLLC with the Einfeldt-Batten wave speeds is
 ///        positively conservative (Batten, Clarke, Lambert & Causon 1997,
-///        doi:10.1137/S1064827593260140): a node whose fluxes are all first-order HLLC gets a
-///        physical forward-Euler update within its CFL bound. The replaced fluxes are those of
-///        the state the stage steps from, so that the redone update is such a forward-Euler step:
+///        doi:10.1137/S1064827593260140), and so are the first-order boundary fluxes (the slip
+///        wall's p_i n too, while gamma |u.n| dt l / V stays below the node's share of its
+///        faces): a node whose fluxes are all of these gets a physical forward-Euler update
+///        within its CFL bound. The
+///        replaced fluxes are those of the state the stage steps from, so that the redone
+///        update is such a forward-Euler step:
 ///        - an SSP-RK3 stage U = a U0 + b (U_s - dt R(U_s) / V) (b = c) is a convex combination
 ///          of U0 and a forward-Euler step from the stage's input state U_s: fluxes of U_s;
 ///        - a stage of the multistage scheme U = U0 - alpha dt R(U_(k-1)) / V (b = 0) is not: the
 ///          outflow of a near-vacuum node computed from U_(k-1) can exceed what U0 holds. The
-///          replaced fluxes, and the boundary fluxes of the failing nodes, are then those of
-///          U0, which makes the node's update a forward-Euler step from U0.
+///          replaced fluxes are then those of U0, which makes the node's update a forward-Euler
+///          step from U0.
 ///        The a-priori positivity fallback of
 ///        kernels/reconstruction.hpp only sees the reconstructed states; a hypersonic expansion
 ///        to near vacuum (the leeward side of cases/naca0012_m20_a20.yaml) makes the update
 ///        itself non-physical with positive edge states.
 ///
 ///        The correction can make a neighbour non-physical in turn: passes repeat over the
-///        nodes the last pass touched until none fails anew (at most max_passes). A node that
-///        is still not physical with all its edges replaced is left for the solver's state
-///        check to report.
+///        nodes the last pass touched until none fails anew (at most max_passes; the medium
+///        NACA mesh needed up to 19, a chain along the leeward wall). Positivity holds in exact
+///        arithmetic: a rebuilt node whose internal energy is negative by no more than the
+///        rounding of its update, where the flow has expanded to zero temperature, gets the
+///        vacuum floor (floor_rounding_vacuum()). A node still not physical is left for the
+///        solver's state check to report.
 ///
 ///        Persistent (steady runs once the limiter is frozen, numerics.freeze_limiter_after): a
 ///        node redone once keeps the replaced fluxes at every later stage, found at the first
@@ -40,8 +55,7 @@
 ///        NACA 0012 at Mach 20: 3.5 orders, with 20-28 nodes redone at every step).
 ///
 ///        Deterministic: node lists come from scans, the flags from integer stores whose result
-///        does not depend on their order, and every node sums its own replaced edges in its
-///        edge order.
+///        does not depend on their order, and every node sums its own edges in its edge order.
 
 #include "kernels/boundary_flux.hpp"
 #include "kernels/flow_workspace.hpp"
@@ -69,8 +83,61 @@ struct AdmissibilityFallback {
   /// The boundary conditions, for the boundary fluxes of U0: entry -> patch -> parameters.
   Kokkos::View<const int*, memory_space> entry_patch;
   Kokkos::View<const BoundaryParameters<Dim>*, memory_space> patch_parameters;
-  int max_passes = 8;
+  int max_passes = 64;
 };
+
+/// \brief What one call did: the nodes whose edges it replaced, and how many of them it gave
+///        the vacuum floor (floor_rounding_vacuum()).
+struct FallbackCounts {
+  Index redone = 0;
+  Index floored = 0;
+};
+
+/// \brief Internal energy a floored node keeps, as a fraction of its kinetic energy: a
+///        temperature of 1e-10 of the flow's kinetic temperature, far below any the flow
+///        reaches but far above rounding, so that the screen of the next stage update
+///        (clearly_physical(), margin 1e-12) passes the node.
+inline constexpr double vacuum_floor_fraction = 1e-10;
+
+/// \brief Adds sign x f to the sums of the nvar = Dim + 2 equations.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION void accumulate(double (&sum)[variable_count<Dim>],
+                                       const Conservative<Dim>& f, double sign) {
+  sum[0] += sign * f.rho;
+  for (int k = 0; k < Dim; ++k) sum[1 + k] += sign * f.m[k];
+  sum[Dim + 1] += sign * f.E;
+}
+
+/// \brief The vacuum floor of a node whose update, with every flux first-order, is still not
+///        physical: where the flow expands to vacuum its temperature goes to zero, and its
+///        internal energy E - |m|^2 / (2 rho) drops to the rounding of that difference (the
+///        leeward wall of the NACA 0012 at Mach 20 on the medium mesh: density 1e-32, internal
+///        energy 4e-16 of the total, then exactly 0 after an update that scaled the state by
+///        0.72). Positivity of the scheme holds in exact arithmetic only; a state whose
+///        internal energy is negative by no more than the rounding of its own update
+///        (64 eps x (`gross_energy`, the sum of the magnitudes of its energy terms, plus the
+///        kinetic energy)) is indistinguishable from one at zero temperature, and gets the
+///        internal energy rounding + vacuum_floor_fraction x kinetic energy. The energy added
+///        is of that size, against the node's own (at density 1e-32, nothing for the flow);
+///        counted and reported. A density that is not positive, anything not finite, or a
+///        larger deficit is left for the solver's check to report. Returns whether it floored.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool floor_rounding_vacuum(Conservative<Dim>& x, double gross_energy,
+                                                  const IdealGas& gas) {
+  if (is_physical(to_primitive(x, gas))) return false;
+  bool finite = x.rho > 0.0 && compat::isfinite(x.rho) && compat::isfinite(x.E);
+  double m2 = 0.0;
+  for (int k = 0; k < Dim; ++k) {
+    finite = finite && compat::isfinite(x.m[k]);
+    m2 += x.m[k] * x.m[k];
+  }
+  if (!finite) return false;
+  const double kinetic = 0.5 * m2 / x.rho;
+  const double rounding = 64.0 * 2.220446049250313e-16 * (gross_energy + kinetic);
+  if (!(kinetic > 0.0) || x.E - kinetic < -rounding) return false;
+  x.E = kinetic + rounding + vacuum_floor_fraction * kinetic;
+  return is_physical(to_primitive(x, gas));
+}
 
 /// \brief The fallback's arrays for a mesh of node_count nodes, with the boundary conditions
 ///        `patch_parameters(entry_patch(b))` of each boundary entry b (shared, not copied).
@@ -91,19 +158,21 @@ AdmissibilityFallback<Dim, ExecSpace> make_admissibility_fallback(
 }
 
 /// \brief After update_stage(mesh, w, a, b, c, global_dt) found nodes that may not be
-///        physical: replaces the fluxes of the failing nodes' edges and corrects the updates
-///        (see the file comment; U0 is w.stage_start, U_s the state of w.primitive). Nodes with
-///        a non-zero `blanking` entry (classical Chimera holes and fringes; an empty View: none)
-///        are neither checked nor corrected, as their residual is zero. Also adds the change to
-///        w.residual; w.edge_flux keeps the stage's fluxes. With `persistent`, the nodes redone
-///        in earlier persistent calls are redone again, and this call's are added to them (see
-///        the file comment). Returns how many nodes had their edges replaced.
+///        physical: replaces the fluxes of the failing nodes' edges, rebuilds their updates and
+///        corrects their neighbours' (see the file comment; U0 is w.stage_start, U_s the state
+///        of w.primitive; a, b, c and global_dt those of the stage). Nodes with a non-zero
+///        `blanking` entry (classical Chimera holes and fringes; an empty View: none) are neither
+///        checked nor corrected, as their residual is zero. w.residual gets the new residuals;
+///        w.edge_flux and w.boundary_flux keep the stage's fluxes. With `persistent`, the nodes
+///        redone in earlier persistent calls are redone again, and this call's are added to them
+///        (see the file comment). Returns how many nodes had their edges replaced, and how many
+///        of them got the vacuum floor.
 template <int Dim, class ExecSpace>
-Index apply_admissibility_fallback(
+FallbackCounts apply_admissibility_fallback(
     const mesh::DeviceMesh<Dim, ExecSpace>& mesh, const FlowWorkspace<Dim, ExecSpace>& w,
     const AdmissibilityFallback<Dim, ExecSpace>& fallback,
     const Kokkos::View<const int*, typename ExecSpace::memory_space>& blanking, const IdealGas& gas,
-    double b, double c, double global_dt, bool persistent = false) {
+    double a, double b, double c, double global_dt, bool persistent = false) {
   constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto prim = w.primitive;
@@ -145,6 +214,7 @@ Index apply_admissibility_fallback(
   };
 
   Index total = 0;
+  Index floored = 0;
   Index affected_count = 0;
   for (int pass = 0; pass < fallback.max_passes; ++pass) {
     // The nodes failing anew: at the first pass any node, later only those the last pass touched.
@@ -194,12 +264,96 @@ Index apply_admissibility_fallback(
           slot += marked ? 1 : 0;
         },
         affected_count);
-    // An edge is replaced in this pass when one node fails now and neither failed before
-    // (a node that failed before had all its edges replaced then).
-    small_parallel_for<ExecSpace>(
-        REDYN_LABEL("fallback::correct"), affected_count, KOKKOS_LAMBDA(const Index q) {
+    // A failing node's update is rebuilt from the stage's input states and its new residual
+    // (all its edges and boundary faces replaced). Correcting its stored update instead would
+    // lose it to rounding where the stage's fluxes were large against the node's content: a
+    // near-vacuum node next to dense gas (the wake of the NACA 0012 at Mach 20, density 1e-20
+    // beside 3) had an update of round-off size from fluxes of 1e-3 that cancel. Its
+    // neighbours are corrected by the change of their replaced edges; one that the correction
+    // makes fail is rebuilt in the next pass. An edge is replaced in this pass when one node
+    // fails now and neither failed before (a node that failed before had all its edges
+    // replaced then).
+    Index floored_now = 0;
+    small_parallel_reduce<ExecSpace>(
+        REDYN_LABEL("fallback::correct"), affected_count,
+        KOKKOS_LAMBDA(const Index q, Index& floored_sum) {
           const Index i = affected(q);
           if (!computed(i)) return;
+          const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
+          const double scale = c * dt / volumes(i);
+          if (status(i) == 2) {
+            // Its residual from scratch: the replaced fluxes of every edge and boundary face,
+            // plus what the residual holds besides them (the fluxes a conservative Chimera
+            // interface adds at its Coupled faces; elsewhere nothing, and not recomputed as a
+            // difference, which would be rounding of the old fluxes).
+            double sum[nvar] = {};
+            double current[nvar] = {};
+            double gross_energy = 0.0;
+            bool coupled = false;
+            for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
+              const Index entry = node_boundary_entries(p);
+              coupled =
+                  coupled || patch_parameters(entry_patch(entry)).kind == BoundaryKind::Coupled;
+            }
+            for (Index p = offsets(i); p < offsets(i + 1); ++p) {
+              const Index e = node_edges(p);
+              const Index from_node = edge_nodes(e, 0);
+              const Index to_node = edge_nodes(e, 1);
+              Vector<Dim> normal;
+              for (int k = 0; k < Dim; ++k) normal[k] = normals(e, k);
+              const Conservative<Dim> f =
+                  HllcFlux{}(state(from_node), state(to_node), normal, gas, face_speeds(e));
+              const double sign = from_node == i ? 1.0 : -1.0;
+              accumulate(sum, f, sign);
+              gross_energy += compat::abs(f.E);
+              if (coupled) {
+                // The edge's flux in the residual now: replaced in an earlier pass when its
+                // other node failed then.
+                const Index j = from_node == i ? to_node : from_node;
+                if (status(j) == 1) {
+                  accumulate(current, f, sign);
+                } else {
+                  for (int v = 0; v < nvar; ++v) current[v] += sign * edge_flux(e, v);
+                }
+              }
+            }
+            const Primitive<Dim> wi = state(i);
+            for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
+              const Index entry = node_boundary_entries(p);
+              Vector<Dim> normal;
+              for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(entry, k);
+              const Conservative<Dim> f = boundary_flux(patch_parameters(entry_patch(entry)), wi,
+                                                        normal, gas, boundary_face_speeds(entry));
+              accumulate(sum, f, 1.0);
+              gross_energy += compat::abs(f.E);
+              if (coupled) {
+                for (int v = 0; v < nvar; ++v) current[v] += boundary_flux_view(entry, v);
+              }
+            }
+            double start[nvar];
+            for (int v = 0; v < nvar; ++v) start[v] = a * u0(i, v);
+            if (b != 0.0) {
+              const Conservative<Dim> us = to_conservative(load_primitive<Dim>(prim, i), gas);
+              start[0] += b * us.rho;
+              for (int k = 0; k < Dim; ++k) start[1 + k] += b * us.m[k];
+              start[nvar - 1] += b * us.E;
+            }
+            Conservative<Dim> x;
+            double r[nvar];
+            for (int v = 0; v < nvar; ++v) {
+              r[v] = sum[v] + (coupled ? residual(i, v) - current[v] : 0.0);
+              residual(i, v) = r[v];
+            }
+            x.rho = start[0] - scale * r[0];
+            for (int k = 0; k < Dim; ++k) x.m[k] = start[1 + k] - scale * r[1 + k];
+            x.E = start[nvar - 1] - scale * r[nvar - 1];
+            if (floor_rounding_vacuum(x, compat::abs(start[nvar - 1]) + scale * gross_energy,
+                                      gas)) {
+              ++floored_sum;
+            }
+            store(u, i, x);
+            return;
+          }
           double change[nvar] = {};
           bool any = false;
           for (Index p = offsets(i); p < offsets(i + 1); ++p) {
@@ -219,29 +373,14 @@ Index apply_admissibility_fallback(
             change[nvar - 1] += sign * (f.E - edge_flux(e, nvar - 1));
             any = true;
           }
-          if (from_start && status(i) == 2) {
-            const Primitive<Dim> wi = state(i);
-            for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
-              const Index entry = node_boundary_entries(p);
-              Vector<Dim> normal;
-              for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(entry, k);
-              const Conservative<Dim> f = boundary_flux(patch_parameters(entry_patch(entry)), wi,
-                                                        normal, gas, boundary_face_speeds(entry));
-              change[0] += f.rho - boundary_flux_view(entry, 0);
-              for (int k = 0; k < Dim; ++k)
-                change[1 + k] += f.m[k] - boundary_flux_view(entry, 1 + k);
-              change[nvar - 1] += f.E - boundary_flux_view(entry, nvar - 1);
-              any = true;
-            }
-          }
           if (!any) return;
-          const double dt = global_dt > 0.0 ? global_dt : dt_local(i);
-          const double scale = c * dt / volumes(i);
           for (int v = 0; v < nvar; ++v) {
             u(i, v) -= scale * change[v];
             residual(i, v) += change[v];
           }
-        });
+        },
+        Kokkos::Sum<Index>(floored_now));
+    floored += floored_now;
     small_parallel_for<ExecSpace>(
         REDYN_LABEL("fallback::settle"), fresh,
         KOKKOS_LAMBDA(const Index q) { status(replaced(first + q)) = 1; });
@@ -251,7 +390,7 @@ Index apply_admissibility_fallback(
         status(replaced(q)) = 0;
         if (persistent) kept(replaced(q)) = 1;
       });
-  return total;
+  return FallbackCounts{total, floored};
 }
 
 }  // namespace redyn::kernels

@@ -2,12 +2,14 @@
 // flow that expands into near vacuum, at a time step past Roe's positivity, leaves nodes with
 // negative density or pressure; the fallback makes every node physical and gives the update that
 // a from-scratch evaluation with the replaced fluxes gives (first-order HLLC of the stage's
-// input state for SSP-RK3 stages, of U0 for multistage stages, boundary fluxes included), pass
-// after pass, with the same nodes replaced (also where a correction makes a neighbour fail, past
-// the positivity bound); with a global step it conserves to round-off; the same bits on Serial
-// and the default space; nothing changes where every node is physical; the stage update's
-// division-free screen never passes a state whose computed pressure is not positive; a persistent
-// fallback keeps replacing the nodes it redid.
+// input state for SSP-RK3 stages, of U0 for multistage stages, boundary fluxes and walls
+// included), pass after pass, with the same nodes replaced (also where a correction makes a
+// neighbour fail, past the positivity bound); a replaced node's update is exact to the rounding
+// of its own new terms, however large the stage's fluxes were; with a global step it conserves
+// to round-off; the same bits on Serial and the default space; nothing changes where every node
+// is physical; the stage update's division-free screen never passes a state whose computed
+// pressure is not positive; a persistent fallback keeps replacing the nodes it redid; the vacuum
+// floor takes only states within the rounding of zero temperature.
 #include "kernels/admissibility_fallback.hpp"
 #include "kernels/flow_residual.hpp"
 #include "kernels/reconstruction.hpp"
@@ -61,15 +63,48 @@ Primitive<Dim> expansion_state(const std::array<double, Dim>& x, double scale, c
   return w;
 }
 
+/// The boundary condition of every boundary face of run_stage(), and an optional large flux
+/// that the stage's fluxes carry through every dual face.
+struct StageSetup {
+  BoundaryParameters<2> boundary_2d = outflow_parameters<2>();
+  BoundaryParameters<3> boundary_3d = outflow_parameters<3>();
+  /// > 0: the stage's edge and boundary fluxes also carry the flux of a uniform state of this
+  /// density (velocity (2, 1, ...), pressure 1 x density) through every face. A closed dual
+  /// cell's residual gains only the rounding of it, but its terms become that large: the stage
+  /// of a near-vacuum node beside dense gas, whose reconstructed face states carry the dense
+  /// gas past it (the wake of the NACA 0012 at Mach 20).
+  double carried_density = 0.0;
+
+  template <int Dim>
+  static BoundaryParameters<Dim> outflow_parameters() {
+    BoundaryParameters<Dim> bc;
+    bc.kind = BoundaryKind::SupersonicOutflow;
+    return bc;
+  }
+  template <int Dim>
+  const BoundaryParameters<Dim>& boundary() const {
+    if constexpr (Dim == 2) {
+      return boundary_2d;
+    } else {
+      return boundary_3d;
+    }
+  }
+};
+
 struct StageResult {
   Index non_physical = 0;         ///< update_stage's count
-  Index redone = 0;               ///< apply_admissibility_fallback's count
+  Index redone = 0;               ///< apply_admissibility_fallback's counts
+  Index floored = 0;              ///< (no state of these tests is at zero temperature)
   std::vector<double> fallback;   ///< U after the fallback
   std::vector<double> reference;  ///< U of the from-scratch evaluation
-  std::vector<double> magnitude;  ///< per value, sum of |terms| of its update (round-off scale)
-  std::vector<double> plain;      ///< U after update_stage alone
+  /// Per value, the sum of |terms| of its update (its round-off scale): for a replaced node the
+  /// terms of its rebuilt update only, for the others also the stage's fluxes of their
+  /// replaced edges, which their correction subtracts.
+  std::vector<double> magnitude;
+  std::vector<double> plain;  ///< U after update_stage alone
   std::vector<double> volumes;
   std::size_t reference_replaced = 0;
+  std::size_t boundary_replaced = 0;  ///< of those, nodes on the boundary
   int reference_passes = 0;
   bool all_physical = false;
   std::vector<bool> reference_set;  ///< the nodes the reference replaced
@@ -85,7 +120,7 @@ struct StageResult {
 template <int Dim, class ExecSpace>
 StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, double c, double cfl,
                       bool global_step, const Core& core = {}, bool persistent = false,
-                      const std::vector<bool>& kept = {}) {
+                      const std::vector<bool>& kept = {}, const StageSetup& setup = {}) {
   using Memory = typename ExecSpace::memory_space;
   constexpr int nvar = Dim + 2;
   const auto m = device_mesh<Dim, ExecSpace>(p);
@@ -110,12 +145,33 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   }
   const MusclEdgeStates<Dim, ExecSpace> states = make_muscl_edge_states<Dim, ExecSpace>(
       m, ReconstructionOrder::First, w.gradients, w.limiter, w.first_order_edges);
-  PatchCondition<Dim> outflow;
-  outflow.begin = 0;
-  outflow.end = m.boundary_entry_count;
-  outflow.parameters.kind = BoundaryKind::SupersonicOutflow;
+  PatchCondition<Dim> condition;
+  condition.begin = 0;
+  condition.end = m.boundary_entry_count;
+  condition.parameters = setup.boundary<Dim>();
   compute_edge_fluxes(m, w, RoeFlux{}, states, gas);
-  compute_boundary_fluxes(m, w, {outflow}, gas);
+  compute_boundary_fluxes(m, w, {condition}, gas);
+  if (setup.carried_density > 0.0) {
+    Primitive<Dim> carried;
+    carried.rho = setup.carried_density;
+    carried.p = setup.carried_density;
+    for (int k = 0; k < Dim; ++k) carried.u[k] = k == 0 ? 2.0 : 1.0;
+    const auto add_carried = [&](auto& flux, const auto& normals_view, Index count) {
+      auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), flux);
+      const auto n_host = to_host(normals_view);
+      for (Index e = 0; e < count; ++e) {
+        Vector<Dim> normal;
+        for (int k = 0; k < Dim; ++k) normal[k] = n_host(e, k);
+        const Conservative<Dim> f = euler_flux(carried, normal, gas);
+        h(e, 0) += f.rho;
+        for (int k = 0; k < Dim; ++k) h(e, 1 + k) += f.m[k];
+        h(e, nvar - 1) += f.E;
+      }
+      Kokkos::deep_copy(flux, h);
+    };
+    add_carried(w.edge_flux, m.edge_normals, m.edge_count);
+    add_carried(w.boundary_flux, m.boundary_normals, m.boundary_entry_count);
+  }
   gather_residual(m, w, cfl);
   const double dt = global_step ? min_time_step(w, m.node_count) : 0.0;
 
@@ -123,7 +179,7 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   Kokkos::View<BoundaryParameters<Dim>*, Memory> parameters("test::parameters", 1);
   {
     auto h = Kokkos::create_mirror_view(parameters);
-    h(0) = outflow.parameters;
+    h(0) = condition.parameters;
     Kokkos::deep_copy(parameters, h);
   }
   const AdmissibilityFallback<Dim, ExecSpace> fallback =
@@ -139,7 +195,10 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   // A copy (to_host() returns the View itself where the space's memory is the host's).
   auto plain = Kokkos::create_mirror(Kokkos::HostSpace(), w.conservative);
   Kokkos::deep_copy(plain, w.conservative);
-  result.redone = apply_admissibility_fallback(m, w, fallback, {}, gas, b, c, dt, persistent);
+  const FallbackCounts counts =
+      apply_admissibility_fallback(m, w, fallback, {}, gas, a, b, c, dt, persistent);
+  result.redone = counts.redone;
+  result.floored = counts.floored;
   const auto after = to_host(w.conservative);
 
   // The reference on the host.
@@ -178,6 +237,11 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
         size[i * nvar + v] += std::abs(f[v]);
       }
     };
+    // The stage's flux of a replaced edge, in the round-off scale of a node not replaced.
+    const auto add_size = [&](Index i, const double* f) {
+      if (replaced[i]) return;
+      for (int v = 0; v < nvar; ++v) size[i * nvar + v] += std::abs(f[v]);
+    };
     for (Index e = 0; e < m.edge_count; ++e) {
       const Index i = edge_nodes(e, 0), j = edge_nodes(e, 1);
       double f[nvar];
@@ -185,6 +249,10 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
         Vector<Dim> normal;
         for (int k = 0; k < Dim; ++k) normal[k] = normals(e, k);
         unpack(HllcFlux{}(state(i), state(j), normal, gas), f);
+        double old[nvar];
+        for (int v = 0; v < nvar; ++v) old[v] = edge_flux(e, v);
+        add_size(i, old);
+        add_size(j, old);
       } else {
         for (int v = 0; v < nvar; ++v) f[v] = edge_flux(e, v);
       }
@@ -194,10 +262,10 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
     for (Index q = 0; q < m.boundary_entry_count; ++q) {
       const Index i = boundary_nodes(q);
       double f[nvar];
-      if (from_start && replaced[i]) {
+      if (replaced[i]) {
         Vector<Dim> normal;
         for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(q, k);
-        unpack(boundary_flux(outflow.parameters, state(i), normal, gas), f);
+        unpack(boundary_flux(condition.parameters, state(i), normal, gas), f);
       } else {
         for (int v = 0; v < nvar; ++v) f[v] = boundary_flux_host(q, v);
       }
@@ -245,6 +313,10 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
   }
   result.reference = u;
   result.reference_set = replaced;
+  for (Index q = 0; q < m.boundary_entry_count; ++q) {
+    const Index i = boundary_nodes(q);
+    if (replaced[i] && (q == 0 || boundary_nodes(q - 1) != i)) ++result.boundary_replaced;
+  }
   const auto flags = to_host(fallback.kept);
   for (Index i = 0; i < m.node_count; ++i) result.kept.push_back(flags(i) != 0);
   result.magnitude = magnitude;
@@ -260,8 +332,13 @@ double largest_relative_difference(const StageResult& r) {
   return largest;
 }
 
+/// The three kinds of stage with the fallback against the from-scratch reference; with
+/// `conserves`, the replaced fluxes' conservation under a global step too (only where the
+/// boundary fluxes of the replaced nodes stay those of the stage: outflow, nothing carried).
 template <int Dim>
-void require_fallback_matches_reference(const std::string& source, double jitter) {
+void require_fallback_matches_reference(const std::string& source, double jitter,
+                                        const Core& core = {}, const StageSetup& setup = {},
+                                        bool conserves = true, bool global_steps = true) {
   const auto p = prepared_mesh(source, jitter);
   struct Stage {
     const char* name;
@@ -271,16 +348,19 @@ void require_fallback_matches_reference(const std::string& source, double jitter
   for (const Stage& s : {Stage{"SSP-RK3 stage 1, global step", 0.0, 1.0, 1.0, true},
                          Stage{"SSP-RK3 stage 2, global step", 0.75, 0.25, 0.25, true},
                          Stage{"multistage, local steps", 1.0, 0.0, 1.0, false}}) {
-    INFO(source << ": " << s.name);
-    const StageResult r = run_stage<Dim, Space>(p, s.a, s.b, s.c, 0.9, s.global);
+    INFO(source << ": " << s.name << (global_steps ? "" : " (with local steps)"));
+    const StageResult r = run_stage<Dim, Space>(p, s.a, s.b, s.c, 0.9, s.global && global_steps,
+                                                core, false, {}, setup);
     // The test needs a stage that fails without the fallback.
     REQUIRE(r.non_physical > 0);
     CHECK(r.all_physical);
     CHECK(static_cast<std::size_t>(r.redone) == r.reference_replaced);
+    CHECK(r.floored == 0);
     CHECK(largest_relative_difference(r) <= 1e-13);
+    if (setup.boundary<Dim>().kind == BoundaryKind::SlipWall) CHECK(r.boundary_replaced > 0);
     UNSCOPED_INFO(source << ": " << s.name << ": " << r.non_physical << " non-physical, "
                          << r.redone << " redone in " << r.reference_passes << " passes");
-    if (s.global) {
+    if (s.global && conserves) {
       // Every replaced flux enters both its nodes: sum V (U - U_plain) = 0 to round-off.
       const int nvar = Dim + 2;
       for (int v = 0; v < nvar; ++v) {
@@ -310,6 +390,79 @@ TEST_CASE("The fallback redoes non-physical updates with first-order HLLC fluxes
 TEST_CASE("The fallback redoes non-physical updates with first-order HLLC fluxes, 3-D",
           "[fallback]") {
   require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12);
+}
+
+TEST_CASE("Failing wall nodes are rebuilt with their wall faces", "[fallback]") {
+  // Slip walls all round (the node's own pressure), the core against the wall y = 0: wall nodes
+  // fail, and their rebuilt updates hold their wall faces' fluxes.
+  StageSetup walls;
+  walls.boundary_2d.kind = BoundaryKind::SlipWall;
+  walls.boundary_3d.kind = BoundaryKind::SlipWall;
+  const Core near_wall{1e-4, 6.0, 0.02};
+  require_fallback_matches_reference<2>("rectangle(nx=24,ny=24,type=mixed)", 0.3, near_wall, walls,
+                                        false, false);
+  require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12, near_wall, walls,
+                                        false, false);
+}
+
+TEST_CASE("A replaced node's update is exact to the rounding of its own terms", "[fallback]") {
+  // A core at density 1e-12 whose stage fluxes also carry a flux of size 1e-6 through every face:
+  // it cancels in each closed dual cell but for rounding, 1e-22, ten orders above the round-off
+  // of the core's own update. Rebuilt from U0, U_s and the replaced fluxes, the replaced nodes
+  // match the reference to 1e-13 of their own terms; correcting the stage's update by the flux
+  // change would leave them the carried flux's rounding.
+  StageSetup carried;
+  carried.carried_density = 1e-6;
+  const Core thin{1e-12, 6.0, 0.25};
+  require_fallback_matches_reference<2>("rectangle(nx=24,ny=24,type=mixed)", 0.3, thin, carried,
+                                        false);
+  require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12, thin, carried,
+                                        false);
+}
+
+TEST_CASE("The vacuum floor takes only states within the rounding of zero temperature",
+          "[fallback]") {
+  const IdealGas gas{};
+  const double eps = std::numeric_limits<double>::epsilon();
+  // Density 1e-32 at Mach 20 speeds, internal energy a relative -4e-16 of the kinetic: rounding.
+  const auto state = [](double relative) {
+    Conservative<2> q;
+    q.rho = 1e-32;
+    q.m[0] = 18.8e-32;
+    q.m[1] = 6.8e-32;
+    q.E = 0.5 * (q.m[0] * q.m[0] + q.m[1] * q.m[1]) / q.rho * (1.0 + relative);
+    return q;
+  };
+  const Conservative<2> before = state(-4e-16);
+  const double kinetic = 0.5 * (before.m[0] * before.m[0] + before.m[1] * before.m[1]) / before.rho;
+  REQUIRE_FALSE(is_physical(to_primitive(before, gas)));
+  Conservative<2> q = before;
+  CHECK(floor_rounding_vacuum(q, before.E, gas));
+  CHECK(is_physical(to_primitive(q, gas)));
+  CHECK(clearly_physical(q));
+  CHECK(q.rho == before.rho);
+  CHECK(q.m[0] == before.m[0]);
+  CHECK(q.m[1] == before.m[1]);
+  // The energy added: the rounding bound plus the floor's fraction of the kinetic energy.
+  CHECK(q.E - before.E <= (64.0 * eps * 2.0 + 1.1 * vacuum_floor_fraction) * kinetic);
+  // A deficit beyond the rounding of the update's terms is a failure, not rounding.
+  Conservative<2> deficit = state(-1e-3);
+  CHECK_FALSE(floor_rounding_vacuum(deficit, deficit.E, gas));
+  CHECK(deficit.E == state(-1e-3).E);
+  // ... unless the update's terms were that large (here 1e15 times the node's energy).
+  Conservative<2> large = state(-1e-3);
+  CHECK(floor_rounding_vacuum(large, 1e15 * large.E, gas));
+  // Physical states, densities that are not positive and non-finite values are left alone.
+  Conservative<2> physical = state(1e-3);
+  CHECK_FALSE(floor_rounding_vacuum(physical, physical.E, gas));
+  CHECK(physical.E == state(1e-3).E);
+  for (const double rho : {0.0, -1e-32, std::numeric_limits<double>::quiet_NaN()}) {
+    Conservative<2> bad = before;
+    bad.rho = rho;
+    CHECK_FALSE(floor_rounding_vacuum(bad, bad.E, gas));
+  }
+  Conservative<2> still = Conservative<2>{1e-32, {0.0, 0.0}, 0.0};
+  CHECK_FALSE(floor_rounding_vacuum(still, 0.0, gas));
 }
 
 TEST_CASE("The fallback gives the same bits on Serial and the default space", "[fallback]") {
