@@ -678,6 +678,34 @@ def naca(case, mach, wall_nodes=288):
     return test
 
 
+def naca0012_m20_a20_medium(tmp):
+    """The Mach 20 case on the medium mesh (21024 nodes, 288 wall nodes), where the leeward flow
+    reaches zero temperature and the wake holds near vacuum beside dense gas: the a-posteriori
+    fallback must carry it through its 20000 steps (it stopped at step 455 in session 14; docs/
+    design.md, "NACA 0012, Mach 20"), with the stagnation pressure within 2% of the Rayleigh
+    pitot value and at least 4 orders of residual drop (4.61 measured; it does not reach the
+    case's 5 in 20000 steps)."""
+    out = os.path.join(tmp, "medium")
+    case = variant("naca0012_m20_a20.yaml", tmp, mesh='"naca(digits=0012,level=medium)"')
+    co.run_case(redyn, case, out)
+    summary = co.summary(out)
+    check("error" not in summary, f"no divergence: {summary.get('error', '')}")
+    check(summary["iterations"] == 20000 or summary["converged"],
+          f"{summary['iterations']} steps: {summary['stop_reason']}")
+    check(summary["residual_drop_orders"] >= 4.0,
+          f"residual drop {summary['residual_drop_orders']:.2f} orders (>= 4)")
+    check(summary["a_posteriori_fallbacks"] > 0,
+          f"{summary['a_posteriori_fallbacks']} node updates redone, "
+          f"{summary['a_posteriori_vacuum_floors']} given the vacuum floor")
+    surface = co.surface(out)
+    check(len(surface) == 288, f"surface.csv: {len(surface)} wall nodes (288)")
+    cp = max(float(r["cp"]) for r in surface)
+    exact = stagnation_cp(20.0)
+    check(abs(cp / exact - 1) <= 0.02, f"stagnation Cp {cp:.4f} vs {exact:.4f} (2%)")
+    c = summary["coefficients"]
+    print(f"      CL {c['CL']:.5f}, CD {c['CD']:.5f}, {summary['wall_seconds']:.1f} s")
+
+
 def cylinder_m8(tmp):
     out = os.path.join(tmp, "cyl")
     co.run_case(redyn, os.path.join(cases_dir, "cylinder_m8.yaml"), out)
@@ -948,6 +976,7 @@ tests = {"sod": sod, "freestream_3d": freestream_3d, "ramp_m20": ramp_m20,
          "naca0012_m05": naca("naca0012_m05.yaml", 0.5),
          "naca0012_m08": naca("naca0012_m08.yaml", 0.8),
          "naca0012_m20_a20": naca("naca0012_m20_a20.yaml", 20.0, wall_nodes=144),
+         "naca0012_m20_a20_medium": naca0012_m20_a20_medium,
          "cylinder_m8": cylinder_m8, "vortex": vortex,
          "theodorsen_naca0012_qc": theodorsen("theodorsen_naca0012_qc.yaml", -0.5),
          "theodorsen_naca0012_le": theodorsen("theodorsen_naca0012_le.yaml", -1.0),
