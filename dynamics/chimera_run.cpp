@@ -287,6 +287,9 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
             report.fallback_nodes += flow.grid(g).update_stage(1.0, 0.0, alpha[s], 0.0);
           couple();
         }
+        // Where the fallback acted, the last stage's residual, as FlowSolver::step_local reports
+        // (the residual of U0 keeps a redone node's scheme residual for ever).
+        if (report.fallback_nodes > 0) report.residual = residual_norms();
         for (std::size_t g = 0; g < grids; ++g)
           report.first_order_edges += flow.grid(g).end_step(0.0);
         report.loads = sum_loads();
