@@ -404,14 +404,15 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   typename Scan::value_type totals;
   {
     // The one overlap pass: every candidate pair evaluated once, the overlaps staged per piece,
-    // and counted per side-B entry for side B's counting sort (integer atomics:
-    // order-independent).
+    // and counted per side-B entry for side B's counting sort (integer atomics, order-
+    // independent; plain increments where the kernel runs on one thread).
     const auto offsets = compat::untracked_copy(overlap.piece_offsets);
     const auto count_b = compat::untracked_copy(overlap.count_b);
     const auto stage_piece_b = compat::untracked_copy(overlap.stage_piece_b);
     const auto stage_area = compat::untracked_copy(overlap.stage_area);
     const auto stage_centroid = compat::untracked_copy(overlap.stage_centroid);
     const Index slots = overlap.stage_capacity;
+    const bool serial = kernels::runs_serially<ExecSpace>(np);
     kernels::small_parallel_for<ExecSpace>(
         REDYN_LABEL("chimera::overlap_pieces"), np, KOKKOS_LAMBDA(const Index p) {
           Point<Dim> lo, hi;
@@ -432,7 +433,11 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
                   }
                 }
                 ++count;
-                Kokkos::atomic_add(&count_b(b.piece_entry(q)), Index(1));
+                if (serial) {
+                  ++count_b(b.piece_entry(q));
+                } else {
+                  Kokkos::atomic_add(&count_b(b.piece_entry(q)), Index(1));
+                }
               }
               return false;
             });
@@ -489,6 +494,7 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
   // staged overlaps into place with their entries and area vectors, the covered measure, and
   // each sub-face into its side-B entry's list (atomic cursor; the lists are sorted below).
   const Index slots = o.stage_capacity;
+  const bool serial_a = kernels::runs_serially<ExecSpace>(a.entry_count + 1);
   kernels::small_parallel_for<ExecSpace>(
       REDYN_LABEL("chimera::overlap_entries_a"), a.entry_count + 1, KOKKOS_LAMBDA(const Index i) {
         o.entry_offsets_a(i) = o.piece_offsets(a.entry_piece_offsets(i));
@@ -519,7 +525,9 @@ bool compute_interface_overlap(InterfaceOverlap<Dim, ExecSpace>& overlap,
               o.sub_area_vector(t, k) = area * a.piece_area_vector(p, k) / lp;
             }
             covered += area;
-            o.by_b(o.entry_offsets_b(j) + Kokkos::atomic_fetch_add(&o.cursor_b(j), Index(1))) = t;
+            const Index place =
+                serial_a ? o.cursor_b(j)++ : Kokkos::atomic_fetch_add(&o.cursor_b(j), Index(1));
+            o.by_b(o.entry_offsets_b(j) + place) = t;
           }
         }
         o.covered_a(i) = covered;

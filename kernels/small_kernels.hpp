@@ -64,6 +64,23 @@ void launch_small(Index n, const Launch& launch) {
 }
 }  // namespace detail
 
+/// \brief Whether a small kernel over `items` items runs its indices one after another on one
+///        thread (the Serial launch of launch_small(), a Serial space, or a host space with one
+///        thread): it may then count with plain increments, where other launches need atomics
+///        (an uncontended atomic increment still costs a locked instruction, about 20 cycles).
+template <class ExecSpace>
+bool runs_serially(Index items) {
+#if defined(KOKKOS_ENABLE_SERIAL)
+  if constexpr (std::is_same_v<ExecSpace, Kokkos::Serial>) {
+    return true;
+  }
+  if constexpr (detail::has_serial_alternative<ExecSpace>) {
+    return items < small_kernel_items || compat::concurrency<ExecSpace>() == 1;
+  }
+#endif
+  return false;
+}
+
 /// \brief Kokkos::parallel_for over [0, n) (see the file comment).
 template <class ExecSpace, class Functor>
 void small_parallel_for(const std::string& label, Index n, const Functor& functor) {
