@@ -74,6 +74,10 @@ struct StageSetup {
   /// of a near-vacuum node beside dense gas, whose reconstructed face states carry the dense
   /// gas past it (the wake of the NACA 0012 at Mach 20).
   double carried_density = 0.0;
+  /// > 0 (with a Coupled boundary): the residual of every boundary node also gets, after the
+  /// gather, the flux through its boundary faces of a uniform state of this density (velocity
+  /// (2, -1, ...), pressure 1 x density), as a conservative Chimera interface adds its fluxes.
+  double interface_density = 0.0;
 
   template <int Dim>
   static BoundaryParameters<Dim> outflow_parameters() {
@@ -173,6 +177,31 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
     add_carried(w.boundary_flux, m.boundary_normals, m.boundary_entry_count);
   }
   gather_residual(m, w, cfl);
+  // Leaving through y = 0, so that it drains the boundary nodes next to the core.
+  const auto uniform_state = [](double density) {
+    Primitive<Dim> q;
+    q.rho = density;
+    q.p = density;
+    for (int k = 0; k < Dim; ++k) q.u[k] = k == 0 ? 2.0 : -1.0;
+    return q;
+  };
+  // Per boundary entry, what an interface adds to its node's residual.
+  std::vector<Conservative<Dim>> interface_flux;
+  if (setup.interface_density > 0.0) {
+    const auto n_host = to_host(m.boundary_normals);
+    const auto nodes = to_host(m.boundary_nodes);
+    auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), w.residual);
+    for (Index q = 0; q < m.boundary_entry_count; ++q) {
+      Vector<Dim> normal;
+      for (int k = 0; k < Dim; ++k) normal[k] = n_host(q, k);
+      interface_flux.push_back(euler_flux(uniform_state(setup.interface_density), normal, gas));
+      const Conservative<Dim>& f = interface_flux.back();
+      r(nodes(q), 0) += f.rho;
+      for (int k = 0; k < Dim; ++k) r(nodes(q), 1 + k) += f.m[k];
+      r(nodes(q), nvar - 1) += f.E;
+    }
+    Kokkos::deep_copy(w.residual, r);
+  }
   const double dt = global_step ? min_time_step(w, m.node_count) : 0.0;
 
   Kokkos::View<int*, Memory> entry_patch("test::entry_patch", m.boundary_entry_count);
@@ -270,6 +299,10 @@ StageResult run_stage(const redyn::mesh::PreparedZone& p, double a, double b, do
         for (int v = 0; v < nvar; ++v) f[v] = boundary_flux_host(q, v);
       }
       add(i, 1.0, f);
+      if (!interface_flux.empty()) {
+        unpack(interface_flux[q], f);
+        add(i, 1.0, f);
+      }
     }
     for (Index i = 0; i < m.node_count; ++i) {
       const double scale = c * (dt > 0.0 ? dt : time_step(i)) / volumes(i);
@@ -357,7 +390,9 @@ void require_fallback_matches_reference(const std::string& source, double jitter
     CHECK(static_cast<std::size_t>(r.redone) == r.reference_replaced);
     CHECK(r.floored == 0);
     CHECK(largest_relative_difference(r) <= 1e-13);
-    if (setup.boundary<Dim>().kind == BoundaryKind::SlipWall) CHECK(r.boundary_replaced > 0);
+    if (setup.boundary<Dim>().kind != BoundaryKind::SupersonicOutflow) {
+      CHECK(r.boundary_replaced > 0);
+    }
     UNSCOPED_INFO(source << ": " << s.name << ": " << r.non_physical << " non-physical, "
                          << r.redone << " redone in " << r.reference_passes << " passes");
     if (s.global && conserves) {
@@ -403,6 +438,21 @@ TEST_CASE("Failing wall nodes are rebuilt with their wall faces", "[fallback]") 
                                         false, false);
   require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12, near_wall, walls,
                                         false, false);
+}
+
+TEST_CASE("Failing nodes on a conservative interface keep the interface's fluxes", "[fallback]") {
+  // Coupled boundaries (no boundary flux of their own) whose nodes get an interface's fluxes in
+  // their residual after the gather, the core against the boundary y = 0: the rebuilt updates
+  // of the failing boundary nodes hold those fluxes, as the from-scratch reference does.
+  StageSetup interface;
+  interface.boundary_2d.kind = BoundaryKind::Coupled;
+  interface.boundary_3d.kind = BoundaryKind::Coupled;
+  interface.interface_density = 1e-6;
+  const Core near_boundary{1e-4, 6.0, 0.02};
+  require_fallback_matches_reference<2>("rectangle(nx=24,ny=24,type=mixed)", 0.3, near_boundary,
+                                        interface, false, false);
+  require_fallback_matches_reference<3>("box(nx=8,ny=8,nz=8,type=mixed)", 0.12, near_boundary,
+                                        interface, false, false);
 }
 
 TEST_CASE("A replaced node's update is exact to the rounding of its own terms", "[fallback]") {
