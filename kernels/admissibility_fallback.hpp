@@ -63,6 +63,8 @@
 #include "kernels/small_kernels.hpp"
 #include "mesh/device_mesh.hpp"
 
+#include <cfloat>
+
 namespace redyn::kernels {
 
 /// \brief Work arrays of the fallback, allocated with the solver (none in the time loop).
@@ -80,7 +82,8 @@ struct AdmissibilityFallback {
   Kokkos::View<Index*, memory_space> affected;
   /// Per node: 1 once a persistent call redid it (its fluxes are replaced from then on).
   Kokkos::View<int*, memory_space> kept;
-  /// The boundary conditions, for the boundary fluxes of U0: entry -> patch -> parameters.
+  /// The boundary conditions, for the failing nodes' boundary fluxes: entry -> patch ->
+  /// parameters.
   Kokkos::View<const int*, memory_space> entry_patch;
   Kokkos::View<const BoundaryParameters<Dim>*, memory_space> patch_parameters;
   int max_passes = 64;
@@ -120,7 +123,8 @@ KOKKOS_INLINE_FUNCTION void accumulate(double (&sum)[variable_count<Dim>],
 ///        internal energy rounding + vacuum_floor_fraction x kinetic energy. The energy added
 ///        is of that size, against the node's own (at density 1e-32, nothing for the flow);
 ///        counted and reported. A density that is not positive, anything not finite, or a
-///        larger deficit is left for the solver's check to report. Returns whether it floored.
+///        larger deficit is left (unchanged) for the solver's check to report. Returns whether it
+///        floored.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION bool floor_rounding_vacuum(Conservative<Dim>& x, double gross_energy,
                                                   const IdealGas& gas) {
@@ -133,10 +137,13 @@ KOKKOS_INLINE_FUNCTION bool floor_rounding_vacuum(Conservative<Dim>& x, double g
   }
   if (!finite) return false;
   const double kinetic = 0.5 * m2 / x.rho;
-  const double rounding = 64.0 * 2.220446049250313e-16 * (gross_energy + kinetic);
+  const double rounding = 64.0 * DBL_EPSILON * (gross_energy + kinetic);
   if (!(kinetic > 0.0) || x.E - kinetic < -rounding) return false;
-  x.E = kinetic + rounding + vacuum_floor_fraction * kinetic;
-  return is_physical(to_primitive(x, gas));
+  Conservative<Dim> floored = x;
+  floored.E = kinetic + rounding + vacuum_floor_fraction * kinetic;
+  if (!is_physical(to_primitive(floored, gas))) return false;
+  x = floored;
+  return true;
 }
 
 /// \brief The fallback's arrays for a mesh of node_count nodes, with the boundary conditions
