@@ -27,8 +27,8 @@ foreach(name naca0012_m05 naca0012_m08 naca0012_m20_a20 naca0012_release naca001
         naca0012_forced_hinge)
   redyn_add_case_test(${name} validation)
 endforeach()
-# The Mach 20 NACA case on the medium mesh (the fallback's rebuild, vacuum floor and passes;
-# docs/design.md), about 160 s on one thread.
+# The Mach 20 NACA case on the medium mesh to 5 orders (the fallback's rebuild, vacuum floor and
+# passes; docs/design.md), about 90 s on two threads.
 redyn_add_case_test(naca0012_m20_a20_medium validation)
 # The Mach 8 cylinder forebody passes (stand-off 0.1 %, stagnation pressure 0.97 % of the 1 %
 # allowed) in 5000 explicit steps, 1-5 min on 2 threads: validation because it is long, and

@@ -681,19 +681,18 @@ def naca(case, mach, wall_nodes=288):
 def naca0012_m20_a20_medium(tmp):
     """The Mach 20 case on the medium mesh (21024 nodes, 288 wall nodes), where the leeward flow
     reaches zero temperature and the wake holds near vacuum beside dense gas: the a-posteriori
-    fallback must carry it through its 20000 steps (it stopped at step 455 in session 14; docs/
-    design.md, "NACA 0012, Mach 20"), with the stagnation pressure within 2% of the Rayleigh
-    pitot value and at least 4 orders of residual drop (4.61 measured; it does not reach the
-    case's 5 in 20000 steps)."""
+    fallback must carry it to the case's 5 orders of residual drop (it stopped at step 455 in
+    session 14; docs/design.md, "NACA 0012, Mach 20"), here with up to 30000 steps (it converges
+    at step 23298), with the stagnation pressure within 2% of the Rayleigh pitot value."""
     out = os.path.join(tmp, "medium")
-    case = variant("naca0012_m20_a20.yaml", tmp, mesh='"naca(digits=0012,level=medium)"')
+    case = variant("naca0012_m20_a20.yaml", tmp, mesh='"naca(digits=0012,level=medium)"',
+                   time="{mode: steady, cfl: 0.6, cfl_start: 0.1, cfl_ramp_steps: 500, "
+                        "max_steps: 30000, residual_drop_orders: 5}")
     co.run_case(redyn, case, out)
     summary = co.summary(out)
     check("error" not in summary, f"no divergence: {summary.get('error', '')}")
-    check(summary["iterations"] == 20000 or summary["converged"],
-          f"{summary['iterations']} steps: {summary['stop_reason']}")
-    check(summary["residual_drop_orders"] >= 4.0,
-          f"residual drop {summary['residual_drop_orders']:.2f} orders (>= 4)")
+    check(summary["converged"], f"converged: {summary['stop_reason']} "
+          f"({summary['residual_drop_orders']:.2f} orders in {summary['iterations']} steps)")
     check(summary["a_posteriori_fallbacks"] > 0,
           f"{summary['a_posteriori_fallbacks']} node updates redone, "
           f"{summary['a_posteriori_vacuum_floors']} given the vacuum floor")
