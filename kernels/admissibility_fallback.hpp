@@ -294,14 +294,9 @@ FallbackCounts apply_admissibility_fallback(
             // interface adds at its Coupled faces; elsewhere nothing, and not recomputed as a
             // difference, which would be rounding of the old fluxes).
             double sum[nvar] = {};
-            double current[nvar] = {};
+            double current[nvar] = {};  // the fluxes the residual holds now
             double gross_energy = 0.0;
             bool coupled = false;
-            for (Index p = node_boundary_offsets(i); p < node_boundary_offsets(i + 1); ++p) {
-              const Index entry = node_boundary_entries(p);
-              coupled =
-                  coupled || patch_parameters(entry_patch(entry)).kind == BoundaryKind::Coupled;
-            }
             for (Index p = offsets(i); p < offsets(i + 1); ++p) {
               const Index e = node_edges(p);
               const Index from_node = edge_nodes(e, 0);
@@ -313,15 +308,13 @@ FallbackCounts apply_admissibility_fallback(
               const double sign = from_node == i ? 1.0 : -1.0;
               accumulate(sum, f, sign);
               gross_energy += compat::abs(f.E);
-              if (coupled) {
-                // The edge's flux in the residual now: replaced in an earlier pass when its
-                // other node failed then.
-                const Index j = from_node == i ? to_node : from_node;
-                if (status(j) == 1) {
-                  accumulate(current, f, sign);
-                } else {
-                  for (int v = 0; v < nvar; ++v) current[v] += sign * edge_flux(e, v);
-                }
+              // The edge's flux in the residual now: replaced in an earlier pass when its other
+              // node failed then.
+              const Index j = from_node == i ? to_node : from_node;
+              if (status(j) == 1) {
+                accumulate(current, f, sign);
+              } else {
+                for (int v = 0; v < nvar; ++v) current[v] += sign * edge_flux(e, v);
               }
             }
             const Primitive<Dim> wi = state(i);
@@ -329,13 +322,13 @@ FallbackCounts apply_admissibility_fallback(
               const Index entry = node_boundary_entries(p);
               Vector<Dim> normal;
               for (int k = 0; k < Dim; ++k) normal[k] = boundary_normals(entry, k);
-              const Conservative<Dim> f = boundary_flux(patch_parameters(entry_patch(entry)), wi,
-                                                        normal, gas, boundary_face_speeds(entry));
+              const BoundaryParameters<Dim>& bc = patch_parameters(entry_patch(entry));
+              const Conservative<Dim> f =
+                  boundary_flux(bc, wi, normal, gas, boundary_face_speeds(entry));
               accumulate(sum, f, 1.0);
               gross_energy += compat::abs(f.E);
-              if (coupled) {
-                for (int v = 0; v < nvar; ++v) current[v] += boundary_flux_view(entry, v);
-              }
+              for (int v = 0; v < nvar; ++v) current[v] += boundary_flux_view(entry, v);
+              coupled = coupled || bc.kind == BoundaryKind::Coupled;
             }
             double start[nvar];
             for (int v = 0; v < nvar; ++v) start[v] = a * u0(i, v);
@@ -375,6 +368,7 @@ FallbackCounts apply_admissibility_fallback(
             const Conservative<Dim> f =
                 HllcFlux{}(state(from_node), state(to_node), normal, gas, face_speeds(e));
             const double sign = from_node == i ? 1.0 : -1.0;
+            // The difference first: the change, not the two fluxes, is what is summed.
             change[0] += sign * (f.rho - edge_flux(e, 0));
             for (int k = 0; k < Dim; ++k) change[1 + k] += sign * (f.m[k] - edge_flux(e, 1 + k));
             change[nvar - 1] += sign * (f.E - edge_flux(e, nvar - 1));

@@ -42,13 +42,23 @@ template <class ExecSpace>
 inline constexpr bool has_serial_alternative = false;
 #endif
 
+/// Whether a kernel of `items` items launches on Serial instead of ExecSpace (see the file
+/// comment).
+template <class ExecSpace>
+bool serial_launch(Index items) {
+  if constexpr (has_serial_alternative<ExecSpace>) {
+    return items < small_kernel_items || compat::concurrency<ExecSpace>() == 1;
+  }
+  return false;
+}
+
 /// Runs `launch(policy)` over [0, range) with a Serial policy when the kernel's `items` are
-/// few (see the file comment), else with an ExecSpace policy.
+/// few (serial_launch()), else with an ExecSpace policy.
 template <class ExecSpace, class Launch>
 void launch_small(Index items, Index range, const Launch& launch) {
 #if defined(KOKKOS_ENABLE_SERIAL)
   if constexpr (has_serial_alternative<ExecSpace>) {
-    if (items < small_kernel_items || compat::concurrency<ExecSpace>() == 1) {
+    if (serial_launch<ExecSpace>(items)) {
       launch(Kokkos::RangePolicy<Kokkos::Serial>(0, range));
       return;
     }
@@ -74,11 +84,8 @@ bool runs_serially(Index items) {
   if constexpr (std::is_same_v<ExecSpace, Kokkos::Serial>) {
     return true;
   }
-  if constexpr (detail::has_serial_alternative<ExecSpace>) {
-    return items < small_kernel_items || compat::concurrency<ExecSpace>() == 1;
-  }
 #endif
-  return false;
+  return detail::serial_launch<ExecSpace>(items);
 }
 
 /// \brief Kokkos::parallel_for over [0, n) (see the file comment).
