@@ -205,7 +205,7 @@ constexpr std::array<std::string_view, 14> kNumericsKeys{"flux",
                                                          "venkatakrishnan_length",
                                                          "wang_epsilon",
                                                          "wall_pressure"};
-constexpr std::array<std::string_view, 25> kTimeKeys{"mode",
+constexpr std::array<std::string_view, 27> kTimeKeys{"mode",
                                                      "cfl",
                                                      "cfl_start",
                                                      "cfl_ramp_steps",
@@ -214,6 +214,7 @@ constexpr std::array<std::string_view, 25> kTimeKeys{"mode",
                                                      "max_steps",
                                                      "residual_drop_orders",
                                                      "divergence_orders",
+                                                     "divergence_speed_factor",
                                                      "coefficient_tolerance",
                                                      "coefficient_window",
                                                      "scheme",
@@ -223,6 +224,7 @@ constexpr std::array<std::string_view, 25> kTimeKeys{"mode",
                                                      "krylov_tolerance",
                                                      "max_relative_change",
                                                      "relaxation",
+                                                     "local_cfl_adaptation",
                                                      "unsteady_scheme",
                                                      "time_step",
                                                      "inner_iterations",
@@ -958,6 +960,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "krylov_tolerance", time.krylov_tolerance, Range{0.0, true, 1.0, true});
   read(s, "max_relative_change", time.max_relative_change, Range{0.0, true, 1.0, false});
   read(s, "relaxation", time.relaxation, kRelaxations);
+  read(s, "local_cfl_adaptation", time.local_cfl_adaptation);
   read(s, "cfl", time.cfl, kPositive);
   read(s, "cfl_start", time.cfl_start, kNonNegative);
   read(s, "cfl_ramp_steps", time.cfl_ramp_steps, IntRange{0});
@@ -966,6 +969,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "max_steps", time.max_steps, IntRange{1});
   read(s, "residual_drop_orders", time.residual_drop_orders, kPositive);
   read(s, "divergence_orders", time.divergence_orders, kPositive);
+  read(s, "divergence_speed_factor", time.divergence_speed_factor, kAboveOne);
   read(s, "coefficient_tolerance", time.coefficient_tolerance, kNonNegative);
   read(s, "coefficient_window", time.coefficient_window, IntRange{1});
   read(s, "unsteady_scheme", time.unsteady_scheme, kUnsteadySchemes);
@@ -1579,6 +1583,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.number("krylov_tolerance", c.time.krylov_tolerance);
   out.number("max_relative_change", c.time.max_relative_change);
   out.line("relaxation", name_of(kRelaxations, c.time.relaxation));
+  out.boolean("local_cfl_adaptation", c.time.local_cfl_adaptation);
   out.number("cfl", c.time.cfl);
   out.number("cfl_start", c.time.cfl_start);
   out.integer("cfl_ramp_steps", c.time.cfl_ramp_steps);
@@ -1587,6 +1592,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.integer("max_steps", c.time.max_steps);
   out.number("residual_drop_orders", c.time.residual_drop_orders);
   out.number("divergence_orders", c.time.divergence_orders);
+  out.number("divergence_speed_factor", c.time.divergence_speed_factor);
   out.number("coefficient_tolerance", c.time.coefficient_tolerance);
   out.integer("coefficient_window", c.time.coefficient_window);
   out.line("unsteady_scheme", name_of(kUnsteadySchemes, c.time.unsteady_scheme));

@@ -219,6 +219,20 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
 
   std::vector<double> first_residual;
   StoppingRule stopping(c);
+  // The fastest node over all grids (time.divergence_speed_factor): its grid and node.
+  const auto fastest = [&] {
+    std::size_t grid = 0;
+    kernels::NodeValue f;
+    for (std::size_t g = 0; g < grids; ++g) {
+      const kernels::NodeValue n = flow.grid(g).fastest_node();
+      if (g == 0 || n.value > f.value) {
+        grid = g;
+        f = n;
+      }
+    }
+    return std::pair{grid, f};
+  };
+  const double initial_speed = fastest().second.value;
   int step = 0;
   const int stages = implicit ? 1 : 3;
   bool held = c.motion.hold;
@@ -442,9 +456,9 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         // The grid and node with the largest density residual per unit volume.
         std::size_t worst = 0;
-        kernels::NodeResidual largest;
+        kernels::NodeValue largest;
         for (std::size_t g = 0; g < grids; ++g) {
-          const kernels::NodeResidual r = flow.grid(g).largest_density_residual();
+          const kernels::NodeValue r = flow.grid(g).largest_density_residual();
           if (g == 0 || r.value > largest.value) {
             worst = g;
             largest = r;
@@ -452,6 +466,11 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         }
         throw DivergenceError(
             residual_growth_message(drop, c.time, flow.grid(worst).describe_node(largest.node)));
+      }
+      if (const auto [grid, f] = fastest();
+          f.value > c.time.divergence_speed_factor * initial_speed) {
+        throw DivergenceError(speed_growth_message(f.value, initial_speed, c.time,
+                                                   flow.grid(grid).describe_node(f.node)));
       }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;

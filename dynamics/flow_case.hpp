@@ -143,6 +143,10 @@ struct TimeSettings {
   /// factor also sets the next CFL number, see cfl_adapt).
   enum class Relaxation { PerNode, Uniform };
   Relaxation relaxation = Relaxation::PerNode;
+  /// Implicit steps and inner iterations: per-node CFL factors, halved at a node whose
+  /// correction was relaxed and regrown by 1.25 a step otherwise (kernels::ImplicitOptions::
+  /// adapt_local_cfl).
+  bool local_cfl_adaptation = true;
   /// Steady implicit step: 0 = defect correction (the symmetric Gauss-Seidel sweeps on the
   /// first-order Jacobian give the update); N > 0 = Newton-Krylov, at most N (F)GMRES
   /// iterations on the Jacobian of the case's own residual (matrix-free finite differences),
@@ -173,6 +177,12 @@ struct TimeSettings {
   /// the largest density residual. Catches an iteration that blows up while every state stays
   /// physical, which the non-physical state check cannot see.
   double divergence_orders = 3.0;
+  /// Every run: stop as diverged when some node's wave speed |u| + c exceeds this multiple of
+  /// the fastest node's of the initial state (the free stream, or the case's initial states),
+  /// naming that node. Euler flows stay within a few times the initial speeds (an expansion
+  /// into vacuum reaches |u| + 2 c / (gamma - 1), 6 c for air); a run whose speeds grow 100-fold
+  /// is garbage even while every state stays positive, e.g. a dual-time run that blows up.
+  double divergence_speed_factor = 100.0;
   double coefficient_tolerance = 0.0;  ///< steady: and/or coefficients vary less than this ...
   int coefficient_window = 100;        ///< ... over this many steps (0 tolerance: not used)
 

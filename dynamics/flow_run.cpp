@@ -60,6 +60,7 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   };
   std::vector<double> first_residual;
   StoppingRule stopping(c);
+  const double initial_speed = solver.fastest_node().value;  // time.divergence_speed_factor
   int step = 0;
   double ser_reference = 0.0, ser_previous = 0.0;  // time.cfl_adapt: residuals r_ref, r_{n-1}
   double cfl_bound = 0.0;  // time.cfl_adapt with Newton-Krylov: from stagnated linear solves
@@ -260,6 +261,11 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
       if ((!unsteady || held) && residual_diverged(drop, c.time)) {
         throw DivergenceError(residual_growth_message(
             drop, c.time, solver.describe_node(solver.largest_density_residual().node)));
+      }
+      if (const kernels::NodeValue fastest = solver.fastest_node();
+          fastest.value > c.time.divergence_speed_factor * initial_speed) {
+        throw DivergenceError(speed_growth_message(fastest.value, initial_speed, c.time,
+                                                   solver.describe_node(fastest.node)));
       }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;

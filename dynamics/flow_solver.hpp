@@ -460,6 +460,7 @@ class FlowSolver {
   StepReport implicit_residual(double cfl) {
     copy_state(m_work.stage_start, m_work.conservative);
     evaluate_residual(cfl);
+    local_implicit_steps(cfl);
     StepReport report;
     report.residual = residual_norms();
     report.dt = kernels::min_time_step(m_work, m_mesh.node_count);
@@ -501,10 +502,11 @@ class FlowSolver {
   const auto& implicit_blocks() const { return m_implicit.diagonal; }
 
   /// \brief Sweeps, relaxed update, check, primitives; returns what the relaxation did.
-  kernels::CorrectionReport solve_implicit() {
+  kernels::CorrectionReport solve_implicit(double time_derivative_coefficient = 0.0) {
     kernels::implicit_solve(m_mesh, m_work, m_implicit, m_work.residual, m_flux, m_gas);
     const kernels::CorrectionReport correction =
-        kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);
+        kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas,
+                                           point_explicit_step(time_derivative_coefficient));
     check_state();
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     return correction;
@@ -562,6 +564,7 @@ class FlowSolver {
   InnerReport inner_residual(double inner_cfl) {
     copy_state(m_work.stage_start, m_work.conservative);
     evaluate_residual(inner_cfl);
+    local_implicit_steps(inner_cfl);
     InnerReport report;
     report.loads = loads();
     {
@@ -591,7 +594,7 @@ class FlowSolver {
     // iteration; forming them costs five flux evaluations per edge slot, the rest one), or
     // formed at every inner iteration (time.inner_jacobian: updated).
     prepare_implicit_blocks(true, true);
-    report.relaxed_nodes = solve_implicit().relaxed_nodes;
+    report.relaxed_nodes = solve_implicit(m_bdf[0] / m_dual_dt).relaxed_nodes;
   }
 
   /// \brief Accepts the iterate as U^{n+1}; the time advances by the step.
@@ -620,8 +623,13 @@ class FlowSolver {
 
   /// \brief The node with the largest density residual per unit volume of the last residual
   ///        evaluation (kernels::largest_density_residual).
-  kernels::NodeResidual largest_density_residual() const {
+  kernels::NodeValue largest_density_residual() const {
     return kernels::largest_density_residual(m_work, m_mesh.dual_volumes, m_mesh.node_count);
+  }
+  /// \brief The node with the largest wave speed |u| + c of the current state
+  ///        (kernels::fastest_node).
+  kernels::NodeValue fastest_node() const {
+    return kernels::fastest_node(m_work, m_mesh.node_count, m_gas);
   }
   /// \brief "[grid G, ]node N (x = .., y = .., z = ..)": where a diagnostic points (the
   ///        Chimera grid, the solver's node index and the node's coordinates).
@@ -857,14 +865,35 @@ class FlowSolver {
   void finish_newton_krylov(StepReport& report, bool update) {
     copy_state(m_work.residual, m_krylov_r0);
     if (update) {
-      const kernels::CorrectionReport correction =
-          kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas);
+      const kernels::CorrectionReport correction = kernels::apply_implicit_correction(
+          m_work, m_implicit, m_mesh.node_count, m_gas, point_explicit_step(0.0));
       report.relaxed_nodes = correction.relaxed_nodes;
       report.relaxation = correction.factor;
       check_state();
     }
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     report.loads = loads();
+  }
+
+  /// \brief The local steps of an implicit step or inner iteration at CFL number `cfl` (just
+  ///        computed by evaluate_residual()) times the nodes' local CFL factors, and `cfl` kept
+  ///        for the point-explicit step. Allocates the implicit arrays at the first implicit
+  ///        step (so an explicit run holds none).
+  void local_implicit_steps(double cfl) {
+    m_implicit_cfl = cfl;
+    kernels::allocate_implicit_storage(m_implicit, m_mesh);
+    kernels::scale_implicit_time_steps(m_work, m_implicit, m_mesh.node_count);
+  }
+
+  /// \brief The point-explicit step of nodes whose implicit correction cannot be applied
+  ///        (kernels::PointExplicitStep), with the dual-time term c = 3/(2 dt) (0 steady).
+  kernels::PointExplicitStep<ExecSpace> point_explicit_step(
+      double time_derivative_coefficient) const {
+    kernels::PointExplicitStep<ExecSpace> p;
+    p.volumes = m_mesh.dual_volumes;
+    p.step_ratio = kernels::point_explicit_cfl / m_implicit_cfl;
+    p.time_derivative_coefficient = time_derivative_coefficient;
+    return p;
   }
 
   static kernels::ImplicitOptions implicit_options(const FlowCase& c) {
@@ -875,6 +904,7 @@ class FlowSolver {
                                                  : kernels::ImplicitJacobian::MatrixFree;
     o.max_relative_change = c.time.max_relative_change;
     o.uniform_relaxation = c.time.relaxation == TimeSettings::Relaxation::Uniform;
+    o.adapt_local_cfl = c.time.local_cfl_adaptation;
     // Extrapolating Chimera interfaces merge the interface nodes' blocks before inversion.
     for (const auto& [name, b] : c.boundaries) {
       o.keep_blocks = o.keep_blocks || b.kind == BoundarySettings::Kind::ChimeraExtrapolation;
@@ -991,6 +1021,7 @@ class FlowSolver {
   bool m_fallback_kept = false;   ///< the persistent fallback holds nodes
   long long m_vacuum_floors = 0;  ///< node updates the fallback gave the vacuum floor
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
+  double m_implicit_cfl = 1.0;  ///< CFL number of the last implicit step or inner iteration
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;
   std::vector<double> m_krylov_h, m_krylov_g, m_krylov_cs, m_krylov_sn, m_krylov_y;

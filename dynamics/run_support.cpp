@@ -73,6 +73,14 @@ std::string residual_growth_message(double drop, const TimeSettings& time,
       -drop, time.divergence_orders, where);
 }
 
+std::string speed_growth_message(double speed, double reference, const TimeSettings& time,
+                                 const std::string& where) {
+  return fmt::format(
+      "the wave speed |u| + c = {:.4g} at {} exceeds {:g} x the fastest of the initial state "
+      "({:.4g}; time.divergence_speed_factor)",
+      speed, where, time.divergence_speed_factor, reference);
+}
+
 std::string progress_head(const StepRecord& record, double drop) {
   std::string line = fmt::format("step {:6d}  t {:.5g}  res {:.3e} ({:+.2f})", record.step,
                                  record.time, record.residual[0], -drop);

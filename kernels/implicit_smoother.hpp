@@ -50,6 +50,18 @@ struct ImplicitOptions {
   /// false: each node's correction is scaled by its own factor; true: the whole correction by
   /// the smallest one (the direction of a Newton step is kept).
   bool uniform_relaxation = false;
+  /// Local CFL adaptation (SU2's per-point CFL adaptation, Economon et al., AIAA J. 54(3),
+  /// 2016, doi:10.2514/1.J053813, in the form of its CFL_ADAPT under-relaxation rule): a node
+  /// whose correction had to be relaxed (a_i < 1) takes its next local steps at
+  /// local_cfl_decrease times its factor (at least local_cfl_min), one that was not at
+  /// local_cfl_increase times (at most 1). The factors multiply the local steps
+  /// (scale_implicit_time_steps()) before the blocks are formed, so a node that a large
+  /// pseudo-time step overshoots (near vacuum behind a hypersonic body) is iterated with small
+  /// steps until its correction fits, instead of being halved at every step.
+  bool adapt_local_cfl = true;
+  double local_cfl_decrease = 0.5;
+  double local_cfl_increase = 1.25;
+  double local_cfl_min = 1e-3;
   /// Allocate room for the uninverted blocks (drivers that change some before inverting).
   bool keep_blocks = false;
   /// Leave the step's arrays to allocate_implicit_storage() (a solver that may never take an
@@ -66,7 +78,9 @@ struct ImplicitSmoother {
   std::vector<Index> colour_offsets;                ///< host: colour c = [offsets[c], offsets[c+1])
   Kokkos::View<int*, memory_space> entry_patch;     ///< boundary entry -> patch
   Kokkos::View<BoundaryParameters<Dim>*, memory_space> patch_parameters;
-  Kokkos::View<double* [nvar], memory_space> correction;              ///< dU
+  Kokkos::View<double* [nvar], memory_space> correction;  ///< dU
+  /// Per node, the factor of its local step (ImplicitOptions::adapt_local_cfl), 1 at first.
+  Kokkos::View<double*, memory_space> local_cfl;
   Kokkos::View<double* [nvar][nvar], memory_space> diagonal_inverse;  ///< per node
   /// The blocks before inversion (options.keep_blocks), filled when assemble_implicit_diagonal()
   /// is told not to invert (a driver changes some, then calls invert_implicit_diagonal()).
@@ -98,6 +112,8 @@ void allocate_implicit_storage(ImplicitSmoother<Dim, ExecSpace>& s,
   }
   s.storage_allocated = true;
   s.correction = decltype(s.correction)("implicit::correction", mesh.node_count);
+  s.local_cfl = decltype(s.local_cfl)("implicit::local_cfl", mesh.node_count);
+  Kokkos::deep_copy(s.local_cfl, 1.0);
   s.diagonal_inverse = decltype(s.diagonal_inverse)("implicit::diagonal_inverse", mesh.node_count);
   const auto slots = mesh.node_edges.extent(0);
   if (s.stores_jacobian()) {
@@ -562,6 +578,28 @@ struct CorrectionReport {
   double factor = 1.0;      ///< uniform relaxation: the factor applied to every node (min a_i)
 };
 
+/// \brief The point-explicit step of a node whose correction cannot be applied in any part
+///        (detail::node_relaxation() gives 0: every fraction of it makes density or pressure
+///        non-physical or changes them by more than the bound, which happens where the state
+///        is within rounding of vacuum and the linearisation says nothing): the node takes the
+///        explicit pseudo-time step U_i - R_i / (V_i (1/dtau_i + c)) instead, with dtau_i =
+///        step_ratio x its local step at factor 1 (so step_ratio = CFL_explicit / CFL), c the
+///        dual-time term 3/(2 dt) (0 when steady; implicit in c, as in point-implicit dual-time
+///        Runge-Kutta schemes), if that state is physical; else the node stays as it is.
+///        step_ratio 0 switches it off. At a steady state R_i = 0, so it changes no solution.
+template <class ExecSpace>
+struct PointExplicitStep {
+  Kokkos::View<const double*, typename ExecSpace::memory_space> volumes;
+  double step_ratio = 0.0;
+  double time_derivative_coefficient = 0.0;
+};
+
+/// \brief The CFL number of the point-explicit step relative to the local step's (the
+///        first-order positivity bound of the explicit update, Perthame & Shu 1996,
+///        doi:10.1007/s002110050187, with the HLLC flux; a bound the other fluxes meet in
+///        practice).
+inline constexpr double point_explicit_cfl = 0.5;
+
 namespace detail {
 
 /// \brief a_i: the largest of 1, 1/2, 1/4, ... (at least 2^-10, else 0) with which the
@@ -583,20 +621,49 @@ KOKKOS_INLINE_FUNCTION double node_relaxation(const Conservative<Dim>& q,
   return 0.0;
 }
 
+/// The next local CFL factor of a node from its factor and whether its correction was relaxed.
+KOKKOS_INLINE_FUNCTION double adapted_cfl_factor(double factor, bool relaxed,
+                                                 const ImplicitOptions& o) {
+  const double next = factor * (relaxed ? o.local_cfl_decrease : o.local_cfl_increase);
+  return next < o.local_cfl_min ? o.local_cfl_min : (next > 1.0 ? 1.0 : next);
+}
+
 }  // namespace detail
+
+/// \brief dt_i <- local_cfl_i dt_i (ImplicitOptions::adapt_local_cfl; nothing otherwise or
+///        before the storage exists).
+template <int Dim, class ExecSpace>
+void scale_implicit_time_steps(const FlowWorkspace<Dim, ExecSpace>& w,
+                               const ImplicitSmoother<Dim, ExecSpace>& s, Index node_count) {
+  if (!s.options.adapt_local_cfl || !s.storage_allocated) {
+    return;
+  }
+  const auto dt = w.time_step;
+  const auto factor = s.local_cfl;
+  Kokkos::parallel_for(
+      REDYN_LABEL("kernels::implicit_local_cfl"), Kokkos::RangePolicy<ExecSpace>(0, node_count),
+      KOKKOS_LAMBDA(const Index i) { dt(i) *= factor(i); });
+}
 
 /// \brief U <- U + a_i dU with a_i from detail::node_relaxation() (options.max_relative_change),
 ///        so a start-up transient cannot make the state non-physical; with
 ///        options.uniform_relaxation every node takes a = min_i a_i instead, a damped Newton
-///        step. A steady solution does not depend on a_i.
+///        step. A steady solution does not depend on a_i. With `point_explicit` (per-node
+///        relaxation only), a node with a_i = 0 takes its point-explicit step. With
+///        options.adapt_local_cfl every node's local CFL factor follows whether it was relaxed
+///        (a point-explicit node counts as relaxed).
 template <int Dim, class ExecSpace>
-CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& w,
-                                           const ImplicitSmoother<Dim, ExecSpace>& s,
-                                           Index node_count, const IdealGas& gas) {
+CorrectionReport apply_implicit_correction(
+    const FlowWorkspace<Dim, ExecSpace>& w, const ImplicitSmoother<Dim, ExecSpace>& s,
+    Index node_count, const IdealGas& gas,
+    const PointExplicitStep<ExecSpace>& point_explicit = {}) {
   constexpr int nvar = variable_count<Dim>;
   const auto u = w.conservative;
   const auto du = s.correction;
   const double bound = s.options.max_relative_change;
+  const ImplicitOptions options = s.options;
+  const bool adapt = options.adapt_local_cfl;
+  const auto local_cfl = s.local_cfl;
   CorrectionReport report;
   if (s.options.uniform_relaxation) {
     Kokkos::parallel_reduce(
@@ -619,12 +686,19 @@ CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& 
           const Conservative<Dim> q = load_conservative<Dim>(u, i);
           double d[nvar];
           for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
-          if (detail::node_relaxation(q, d, bound, gas) < 1.0) ++count;
+          const bool relaxed = detail::node_relaxation(q, d, bound, gas) < 1.0;
+          if (relaxed) ++count;
+          if (adapt) local_cfl(i) = detail::adapted_cfl_factor(local_cfl(i), relaxed, options);
           store(u, i, detail::add_scaled(q, a, d));
         },
         report.relaxed_nodes);
     return report;
   }
+  const auto residual = w.residual;
+  const auto time_step = w.time_step;
+  const auto volumes = point_explicit.volumes;
+  const double ratio = point_explicit.step_ratio;
+  const double c_t = point_explicit.time_derivative_coefficient;
   Kokkos::parallel_reduce(
       REDYN_LABEL("kernels::implicit_apply_correction"),
       Kokkos::RangePolicy<ExecSpace>(0, node_count),
@@ -634,6 +708,20 @@ CorrectionReport apply_implicit_correction(const FlowWorkspace<Dim, ExecSpace>& 
         for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
         const double a = detail::node_relaxation(q, d, bound, gas);
         if (a < 1.0) ++count;
+        // time_step holds the local step at factor 1 times the factor before this update.
+        const double factor = adapt ? local_cfl(i) : 1.0;
+        if (adapt) local_cfl(i) = detail::adapted_cfl_factor(factor, a < 1.0, options);
+        if (a == 0.0 && ratio > 0.0) {
+          const double dtau = time_step(i) * ratio / factor;
+          double r[nvar];
+          for (int v = 0; v < nvar; ++v) r[v] = residual(i, v);
+          const Conservative<Dim> step =
+              detail::add_scaled(q, -1.0 / (volumes(i) * (1.0 / dtau + c_t)), r);
+          if (is_physical(to_primitive(step, gas))) {
+            store(u, i, step);
+            return;
+          }
+        }
         store(u, i, detail::add_scaled(q, a, d));
       },
       report.relaxed_nodes);

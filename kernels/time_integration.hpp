@@ -7,6 +7,8 @@
 #include "kernels/simd_blocks.hpp"
 #include "kernels/view_arguments.hpp"
 
+#include <cfloat>
+
 namespace redyn::kernels {
 
 /// \brief One stage U <- a U0 + b U - c dt R / V at every node, with dt the global step
@@ -63,8 +65,9 @@ Index first_invalid_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_coun
   return first < node_count ? first : -1;
 }
 
-/// \brief A node and its density residual per unit volume |R_rho| / V.
-struct NodeResidual {
+/// \brief A node and the value there of a per-node quantity (the largest of it: the density
+///        residual per unit volume, the wave speed).
+struct NodeValue {
   Index node = -1;
   double value = 0.0;
 };
@@ -73,12 +76,12 @@ struct NodeResidual {
 ///        the maximum, then the smallest node index holding it; both reductions are exact, so
 ///        every backend and thread count names the same node. -1 for an empty mesh.
 template <int Dim, class ExecSpace>
-NodeResidual largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
-                                      const ViewArgument<const double*, ExecSpace>& volumes,
-                                      Index node_count) {
+NodeValue largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
+                                   const ViewArgument<const double*, ExecSpace>& volumes,
+                                   Index node_count) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const auto r = w.residual;
-  NodeResidual largest;
+  NodeValue largest;
   double value = 0.0;
   Kokkos::parallel_reduce(
       REDYN_LABEL("kernels::largest_density_residual"), Policy(0, node_count),
@@ -97,6 +100,43 @@ NodeResidual largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
   largest.node = node < node_count ? node : -1;
   largest.value = value;
   return largest;
+}
+
+/// \brief The node with the largest wave speed |u| + c of its state (a run whose speeds grow
+///        without bound diverges, also while every state stays positive): the maximum, then
+///        the smallest node index holding it, both exact reductions. A state that is not
+///        physical counts as DBL_MAX fast. -1 for an empty mesh.
+template <int Dim, class ExecSpace>
+NodeValue fastest_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count,
+                       const IdealGas& gas) {
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  const auto u = w.conservative;
+  const auto speed = KOKKOS_LAMBDA(const Index i) {
+    const Primitive<Dim> p = to_primitive(load_conservative<Dim>(u, i), gas);
+    if (!is_physical(p)) return DBL_MAX;
+    double q = 0.0;
+    for (int k = 0; k < Dim; ++k) q += p.u[k] * p.u[k];
+    return compat::sqrt(q) + gas.sound_speed(p.rho, p.p);
+  };
+  double value = 0.0;
+  Kokkos::parallel_reduce(
+      REDYN_LABEL("kernels::fastest_node"), Policy(0, node_count),
+      KOKKOS_LAMBDA(const Index i, double& m) {
+        const double x = speed(i);
+        m = x > m ? x : m;
+      },
+      Kokkos::Max<double>(value));
+  Index node = node_count;
+  Kokkos::parallel_reduce(
+      REDYN_LABEL("kernels::fastest_node_index"), Policy(0, node_count),
+      KOKKOS_LAMBDA(const Index i, Index& m) {
+        if (speed(i) == value && i < m) m = i;
+      },
+      Kokkos::Min<Index>(node));
+  NodeValue fastest;
+  fastest.node = node < node_count ? node : -1;
+  fastest.value = value;
+  return fastest;
 }
 
 /// \brief Smallest local time step (the global step of time-accurate runs): exact, so

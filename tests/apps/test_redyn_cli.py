@@ -168,7 +168,9 @@ def check_residual_growth(tmp):
     """A steady implicit iteration beyond the CFL its Jacobian bounds (coarse NACA 0012, M 0.5,
     second order, CFL 200 from the first step) blows up with every state physical: its density
     residual rises from 112 to about 925 (0.92 orders; 7500 with `implicit_jacobian:
-    matrix_free`) and stays there. Without the check it runs to max_steps and exits 0; with
+    matrix_free`) and stays there. Without the check it runs to max_steps and exits 0 (unless
+    the wave-speed check stops it: by step 34 one node moves at |u| + c = 160, 100 x the free
+    stream's, so that check is set out of reach here); with
     time.divergence_orders 0.5 it must stop as diverged with exit 1,
     one error line naming the rise and the node with the largest residual, on 1 and 2 threads
     alike, and leave a last good solution. On several grids the message names the grid."""
@@ -180,7 +182,7 @@ freestream: {mach: 0.5, alpha_deg: 1.25}
 boundaries: {wall: {type: slip_wall}, farfield: {type: farfield}}
 numerics: {flux: roe, order: 2, gradient: green_gauss, limiter: none}
 time: {mode: steady, scheme: implicit, implicit_sweeps: 4, cfl: 200, max_steps: 100,
-       residual_drop_orders: 12, divergence_orders: 0.5}
+       residual_drop_orders: 12, divergence_orders: 0.5, divergence_speed_factor: 1e9}
 output: {progress: never}
 """)
     messages = []
@@ -232,10 +234,80 @@ output: {progress: never}
             fail(f"'{needle}' not in {line!r}")
 
 
+
+def check_speed_growth(tmp):
+    """time.divergence_speed_factor stops every run (time-accurate ones too, whose residual is
+    not checked) whose wave speed |u| + c outgrows the initial state's fastest. Sod's shock tube
+    starts at sqrt(1.4) = 1.183 (the left state at rest) and reaches about 1.93 behind the
+    shock (u* + c = 0.927 + 1.0): with the factor 1.5 it stops within a few steps, exit 1, one
+    error line naming the speed, the bound and the node, the same on 1 and 2 threads, and
+    leaves a last good solution; with the default (100) the same case runs to its end time
+    (case.sod). On several grids the message names the grid."""
+    case = os.path.join(tmp, "speeding.yaml")
+    with open(case, "w") as f:
+        f.write("""name: speeding
+mesh: "rectangle(x0=0,x1=1,y0=0,y1=0.0025,nx=100,ny=1,type=quad)"
+freestream: {mach: 0, density: 1, pressure: 1}
+initial: {type: riemann, axis: x, position: 0.5, left: {density: 1, velocity: [0, 0], pressure: 1},
+          right: {density: 0.125, velocity: [0, 0], pressure: 0.1}}
+boundaries: {xmin: {type: slip_wall}, xmax: {type: slip_wall}, ymin: {type: symmetry},
+             ymax: {type: symmetry}}
+numerics: {flux: hllc, order: 1}
+time: {mode: unsteady, cfl: 0.8, end_time: 0.2, max_steps: 1000, divergence_speed_factor: 1.5}
+output: {progress: never}
+""")
+    messages = []
+    for threads in (1, 2):
+        out = os.path.join(tmp, f"speeding{threads}")
+        line = failing_run(case, out, threads=threads)
+        for needle in ("redyn: error:", "speeding.yaml: step ", "the wave speed |u| + c = ",
+                       " at node ", "(x = ", "exceeds 1.5 x the fastest of the initial state (1.183;",
+                       "time.divergence_speed_factor", "last good solution is in"):
+            if needle not in line:
+                fail(f"'{needle}' not in {line!r}")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
+            fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
+        if not os.path.exists(os.path.join(out, "solution.cgns")):
+            fail("no last good solution.cgns")
+        messages.append(line.replace(out, "OUT"))
+    if messages[0] != messages[1]:
+        fail(f"1 and 2 threads stop differently: {messages}")
+    # Chimera: the Mach 20 ramp on two grids; the impulsive start's reflection at the ramp
+    # raises |u| + c above the free stream's 21 at once.
+    case = os.path.join(tmp, "speeding_chimera.yaml")
+    with open(case, "w") as f:
+        f.write("""name: speeding_chimera
+grids:
+  - name: upstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
+    boundaries: {inflow: {type: supersonic_inflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+  - name: downstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=25,type=quad,x_begin=0.6)"
+    boundaries: {outflow: {type: supersonic_outflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+chimera:
+  interfaces:
+    - {name: cut, a: {grid: upstream, patch: interface}, b: {grid: downstream, patch: interface},
+       coupling: extrapolation}
+freestream: {mach: 20, alpha_deg: 0}
+numerics: {flux: ausm+up, order: 1}
+time: {mode: steady, cfl: 0.8, max_steps: 30, divergence_speed_factor: 1.001}
+output: {progress: never}
+""")
+    line = failing_run(case, os.path.join(tmp, "speeding_chimera"), threads=1)
+    for needle in ("speeding_chimera.yaml: step ", "the wave speed |u| + c = ", " at grid ",
+                   ", node ", "exceeds 1.001 x the fastest of the initial state (21;"):
+        if needle not in line:
+            fail(f"'{needle}' not in {line!r}")
+
 with tempfile.TemporaryDirectory() as tmp:
     {"json_report": check_json_report,
      "divergence": lambda: check_divergence(tmp),
      "residual_growth": lambda: check_residual_growth(tmp),
+     "speed_growth": lambda: check_speed_growth(tmp),
      "threads_identical": check_threads_identical,
      "generate_cgnscheck": lambda: check_generate_passes_cgnscheck(tmp),
      "bad_inputs": lambda: check_bad_inputs(tmp)}[case]()

@@ -398,6 +398,145 @@ TEST_CASE("relaxed implicit correction: per-node factors, or their minimum every
   }
 }
 
+TEST_CASE("point-explicit step where no part of a correction fits; local CFL factors follow",
+          "[unit]") {
+  // At rest, U = (rho, 0, 0, E) and dU = -s U change density and pressure by the fraction s:
+  // with bound 0.5, node 3 (s = 1000: 0.5 / 2^-10 < s, so no fraction fits) takes the
+  // point-explicit step U - R / (V (1/dtau + c)), dtau = ratio x dt / factor; node 5 (s = 0.9)
+  // half its correction; the rest (s = 0.01) all of it.
+  const std::string spec = "rectangle(nx=5,ny=4,type=mixed)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  const auto dmesh = mesh::make_device_mesh<2, Space>(zone.zone, zone.metrics);
+  const kernels::IdealGas gas{1.4};
+  const auto fraction = [](mesh::Index i) { return i == 3 ? 1000.0 : (i == 5 ? 0.9 : 0.01); };
+  const double ratio = 0.25, c_t = 0.7, dt = 0.02;
+  auto volumes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dmesh.dual_volumes);
+  const auto state = [](mesh::Index i) {
+    return std::pair{1.0 + 0.01 * static_cast<double>(i), 2.5 + 0.02 * static_cast<double>(i)};
+  };
+  // residual(3): what the explicit step takes (a little mass and energy in, so physical); huge:
+  // a step that would make node 3 non-physical, so it stays.
+  const auto run = [&](double point_ratio, double residual_scale, bool adapt,
+                       std::vector<double>& density, std::vector<double>& factor) {
+    const auto work = kernels::make_flow_workspace(dmesh);
+    kernels::ImplicitOptions options;
+    options.adapt_local_cfl = adapt;
+    auto smoother = kernels::make_implicit_smoother(
+        dmesh, mesh::colour_nodes(dmesh.node_count, zone.metrics.edges), {}, options);
+    auto u = Kokkos::create_mirror_view(work.conservative);
+    auto du = Kokkos::create_mirror_view(smoother.correction);
+    auto r = Kokkos::create_mirror_view(work.residual);
+    auto steps = Kokkos::create_mirror_view(work.time_step);
+    auto f = Kokkos::create_mirror_view(smoother.local_cfl);
+    for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+      const auto [rho, energy] = state(i);
+      u(i, 0) = rho;
+      u(i, 1) = u(i, 2) = du(i, 1) = du(i, 2) = r(i, 1) = r(i, 2) = 0.0;
+      u(i, 3) = energy;
+      du(i, 0) = -fraction(i) * rho;
+      du(i, 3) = -fraction(i) * energy;
+      r(i, 0) = -0.1 * residual_scale * volumes(i);
+      r(i, 3) = -0.3 * residual_scale * volumes(i);
+      steps(i) = dt;
+      f(i) = i == 3 || i == 7 ? 0.5 : 1.0;
+    }
+    Kokkos::deep_copy(work.conservative, u);
+    Kokkos::deep_copy(work.residual, r);
+    Kokkos::deep_copy(work.time_step, steps);
+    Kokkos::deep_copy(smoother.correction, du);
+    Kokkos::deep_copy(smoother.local_cfl, f);
+    kernels::PointExplicitStep<Space> point;
+    point.volumes = dmesh.dual_volumes;
+    point.step_ratio = point_ratio;
+    point.time_derivative_coefficient = c_t;
+    const kernels::CorrectionReport report =
+        kernels::apply_implicit_correction(work, smoother, dmesh.node_count, gas, point);
+    Kokkos::deep_copy(u, work.conservative);
+    Kokkos::deep_copy(f, smoother.local_cfl);
+    density.resize(dmesh.node_count);
+    factor.resize(dmesh.node_count);
+    for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+      density[i] = u(i, 0);
+      factor[i] = f(i);
+    }
+    return report;
+  };
+  std::vector<double> density, factor;
+  const kernels::CorrectionReport report = run(ratio, 1.0, true, density, factor);
+  CHECK(report.relaxed_nodes == 2);
+  for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+    INFO("node " << i);
+    const double rho = state(i).first;
+    if (i == 3) {
+      // factor 0.5 before the update: dtau = ratio dt / 0.5; R_rho / V = -0.1.
+      const double dtau = ratio * dt / 0.5;
+      CHECK(density[i] == Approx(rho + 0.1 / (1.0 / dtau + c_t)).epsilon(1e-14));
+      CHECK(factor[i] == 0.25);
+    } else if (i == 5) {
+      CHECK(density[i] == Approx(rho * (1.0 - 0.5 * fraction(i))).epsilon(1e-14));
+      CHECK(factor[i] == 0.5);
+    } else {
+      CHECK(density[i] == Approx(rho * (1.0 - fraction(i))).epsilon(1e-14));
+      CHECK(factor[i] == (i == 7 ? 0.625 : 1.0));  // 0.5 x 1.25, and 1 x 1.25 capped at 1
+    }
+  }
+  // Off (ratio 0), or an explicit step that is not physical either: node 3 stays.
+  for (const auto& [point_ratio, scale] : {std::pair{0.0, 1.0}, std::pair{ratio, -1e6}}) {
+    run(point_ratio, scale, true, density, factor);
+    CHECK(density[3] == state(3).first);
+  }
+  // Without adaptation the factors are left alone and dtau is ratio x dt.
+  run(ratio, 1.0, false, density, factor);
+  CHECK(density[3] == Approx(state(3).first + 0.1 / (1.0 / (ratio * dt) + c_t)).epsilon(1e-14));
+  CHECK(factor[3] == 0.5);
+  CHECK(factor[5] == 1.0);
+  // The factor's law: halved on relaxation down to local_cfl_min, regrown by 1.25 up to 1.
+  const kernels::ImplicitOptions o;
+  double x = 1.0;
+  for (int k = 0; k < 20; ++k) x = kernels::detail::adapted_cfl_factor(x, true, o);
+  CHECK(x == o.local_cfl_min);
+  CHECK(kernels::detail::adapted_cfl_factor(0.4, false, o) == 0.5);
+  CHECK(kernels::detail::adapted_cfl_factor(0.9, false, o) == 1.0);
+}
+
+TEST_CASE("implicit steady iteration past a Mach 3 capsule converges (local CFL, point-explicit)",
+          "[unit]") {
+  // A blunt body at Mach 3 and 45 degrees, first order, AUSM+-up, CFL ramped to 5: the wake
+  // behind the shoulder expands to near vacuum, where every fraction of the implicit
+  // correction of some nodes breaks max_relative_change. Before the local CFL factors and the
+  // point-explicit step those nodes were frozen (factor 0) and the run diverged at step 99;
+  // with the point-explicit step alone it drops 0.7 orders in 250 steps, with the factors
+  // alone 2. The pitot pressure is Rayleigh's, p02/p_inf = 12.061 at M 3 (first order on a
+  // coarse grid: within 2 %).
+  const std::string spec =
+      "capsule(diameter=1,farfield_radius=6,farfield_center_x=0.35,level=coarse,normal_cells=48)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  dynamics::FlowCase c = dynamics::test::airfoil_flow_case(3.0, 45.0);
+  c.numerics.order = 1;
+  c.numerics.flux = dynamics::NumericsSettings::Flux::AusmPlusUp;
+  c.time.mode = dynamics::TimeSettings::Mode::Steady;
+  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
+  c.time.implicit_sweeps = 6;
+  c.time.cfl = 5.0;
+  c.time.cfl_start = 0.2;
+  c.time.cfl_ramp_steps = 100;
+  c.time.max_steps = 300;
+  c.time.residual_drop_orders = 3.0;
+  double largest_pressure = 0.0;
+  dynamics::RunObserver observer;
+  observer.on_solution = [&](const dynamics::SolutionSnapshot& s) {
+    largest_pressure = *std::max_element(s.pressure.begin(), s.pressure.end());
+  };
+  const dynamics::RunResult r = dynamics::run_flow_case(c, zone, observer);
+  INFO(r.stop_reason << " after " << r.iterations << " steps, " << r.residual_drop_orders
+                     << " orders");
+  CHECK(r.converged);
+  CHECK(r.residual_drop_orders >= 3.0);
+  CHECK(largest_pressure / r.freestream_pressure == Approx(12.061).epsilon(0.02));
+}
+
 TEST_CASE("first-order implicit steady solver converges 8 orders on a small subsonic case",
           "[unit]") {
   const std::string spec = "cylinder(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4)";
