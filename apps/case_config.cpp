@@ -214,7 +214,7 @@ constexpr std::array<std::string_view, 27> kTimeKeys{"mode",
                                                      "max_steps",
                                                      "residual_drop_orders",
                                                      "divergence_orders",
-                                                     "divergence_speed_factor",
+                                                     "divergence_growth_factor",
                                                      "coefficient_tolerance",
                                                      "coefficient_window",
                                                      "scheme",
@@ -969,7 +969,7 @@ void CaseReader::read_time(const Section& s, TimeSettings& time) const {
   read(s, "max_steps", time.max_steps, IntRange{1});
   read(s, "residual_drop_orders", time.residual_drop_orders, kPositive);
   read(s, "divergence_orders", time.divergence_orders, kPositive);
-  read(s, "divergence_speed_factor", time.divergence_speed_factor, kAboveOne);
+  read(s, "divergence_growth_factor", time.divergence_growth_factor, kAboveOne);
   read(s, "coefficient_tolerance", time.coefficient_tolerance, kNonNegative);
   read(s, "coefficient_window", time.coefficient_window, IntRange{1});
   read(s, "unsteady_scheme", time.unsteady_scheme, kUnsteadySchemes);
@@ -1592,7 +1592,7 @@ std::string resolved_case_yaml(const FlowCase& c) {
   out.integer("max_steps", c.time.max_steps);
   out.number("residual_drop_orders", c.time.residual_drop_orders);
   out.number("divergence_orders", c.time.divergence_orders);
-  out.number("divergence_speed_factor", c.time.divergence_speed_factor);
+  out.number("divergence_growth_factor", c.time.divergence_growth_factor);
   out.number("coefficient_tolerance", c.time.coefficient_tolerance);
   out.integer("coefficient_window", c.time.coefficient_window);
   out.line("unsteady_scheme", name_of(kUnsteadySchemes, c.time.unsteady_scheme));

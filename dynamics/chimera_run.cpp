@@ -219,20 +219,26 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
 
   std::vector<double> first_residual;
   StoppingRule stopping(c);
-  // The fastest node over all grids (time.divergence_speed_factor): its grid and node.
-  const auto fastest = [&] {
+  // time.divergence_growth_factor: the initial state's largest density and energy over all
+  // grids, and the grid and node where the state grew most against them.
+  double initial_rho = 0.0, initial_energy = 0.0;
+  for (std::size_t g = 0; g < grids; ++g) {
+    const auto [rho, energy] = flow.grid(g).largest_density_and_energy();
+    initial_rho = std::max(initial_rho, rho);
+    initial_energy = std::max(initial_energy, energy);
+  }
+  const auto largest_growth = [&] {
     std::size_t grid = 0;
-    kernels::NodeValue f;
+    kernels::NodeValue largest;
     for (std::size_t g = 0; g < grids; ++g) {
-      const kernels::NodeValue n = flow.grid(g).fastest_node();
-      if (g == 0 || n.value > f.value) {
+      const kernels::NodeValue n = flow.grid(g).largest_state_growth(initial_rho, initial_energy);
+      if (g == 0 || n.value > largest.value) {
         grid = g;
-        f = n;
+        largest = n;
       }
     }
-    return std::pair{grid, f};
+    return std::pair{grid, largest};
   };
-  const double initial_speed = fastest().second.value;
   int step = 0;
   const int stages = implicit ? 1 : 3;
   bool held = c.motion.hold;
@@ -467,10 +473,9 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
         throw DivergenceError(
             residual_growth_message(drop, c.time, flow.grid(worst).describe_node(largest.node)));
       }
-      if (const auto [grid, f] = fastest();
-          f.value > c.time.divergence_speed_factor * initial_speed) {
-        throw DivergenceError(speed_growth_message(f.value, initial_speed, c.time,
-                                                   flow.grid(grid).describe_node(f.node)));
+      if (const auto [grid, g] = largest_growth(); g.value > c.time.divergence_growth_factor) {
+        throw DivergenceError(state_growth_message(g.value, initial_rho, initial_energy, c.time,
+                                                   flow.grid(grid).describe_node(g.node)));
       }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;

@@ -177,12 +177,12 @@ struct TimeSettings {
   /// the largest density residual. Catches an iteration that blows up while every state stays
   /// physical, which the non-physical state check cannot see.
   double divergence_orders = 3.0;
-  /// Every run: stop as diverged when some node's wave speed |u| + c exceeds this multiple of
-  /// the fastest node's of the initial state (the free stream, or the case's initial states),
-  /// naming that node. Euler flows stay within a few times the initial speeds (an expansion
-  /// into vacuum reaches |u| + 2 c / (gamma - 1), 6 c for air); a run whose speeds grow 100-fold
-  /// is garbage even while every state stays positive, e.g. a dual-time run that blows up.
-  double divergence_speed_factor = 100.0;
+  /// Every run: stop as diverged when some node's density or total energy exceeds this
+  /// multiple of the initial state's largest (the free stream, or the case's initial states),
+  /// naming that node. Behind a Mach 20 shock density and energy are about 6 and 5 times the
+  /// free stream's; a run whose states grow 1000-fold is garbage even while every state stays
+  /// positive, e.g. a dual-time run that blows up.
+  double divergence_growth_factor = 1000.0;
   double coefficient_tolerance = 0.0;  ///< steady: and/or coefficients vary less than this ...
   int coefficient_window = 100;        ///< ... over this many steps (0 tolerance: not used)
 

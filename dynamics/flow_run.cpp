@@ -60,7 +60,8 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
   };
   std::vector<double> first_residual;
   StoppingRule stopping(c);
-  const double initial_speed = solver.fastest_node().value;  // time.divergence_speed_factor
+  // time.divergence_growth_factor: the initial state's largest density and energy.
+  const auto [initial_rho, initial_energy] = solver.largest_density_and_energy();
   int step = 0;
   double ser_reference = 0.0, ser_previous = 0.0;  // time.cfl_adapt: residuals r_ref, r_{n-1}
   double cfl_bound = 0.0;  // time.cfl_adapt with Newton-Krylov: from stagnated linear solves
@@ -262,10 +263,10 @@ RunResult run_with(const FlowCase& c, const mesh::PreparedZone& zone, const RunO
         throw DivergenceError(residual_growth_message(
             drop, c.time, solver.describe_node(solver.largest_density_residual().node)));
       }
-      if (const kernels::NodeValue fastest = solver.fastest_node();
-          fastest.value > c.time.divergence_speed_factor * initial_speed) {
-        throw DivergenceError(speed_growth_message(fastest.value, initial_speed, c.time,
-                                                   solver.describe_node(fastest.node)));
+      if (const kernels::NodeValue g = solver.largest_state_growth(initial_rho, initial_energy);
+          g.value > c.time.divergence_growth_factor) {
+        throw DivergenceError(state_growth_message(g.value, initial_rho, initial_energy, c.time,
+                                                   solver.describe_node(g.node)));
       }
       record.coefficients = coefficients_of(report.loads, Dim, c, result.dynamic_pressure);
       result.coefficients = record.coefficients;

@@ -626,10 +626,14 @@ class FlowSolver {
   kernels::NodeValue largest_density_residual() const {
     return kernels::largest_density_residual(m_work, m_mesh.dual_volumes, m_mesh.node_count);
   }
-  /// \brief The node with the largest wave speed |u| + c of the current state
-  ///        (kernels::fastest_node).
-  kernels::NodeValue fastest_node() const {
-    return kernels::fastest_node(m_work, m_mesh.node_count, m_gas);
+  /// \brief The largest density and total energy of the current state.
+  std::pair<double, double> largest_density_and_energy() const {
+    return kernels::largest_density_and_energy(m_work, m_mesh.node_count);
+  }
+  /// \brief The node where max(rho / rho_ref, E / E_ref) is largest, and that value
+  ///        (kernels::largest_state_growth).
+  kernels::NodeValue largest_state_growth(double rho_ref, double energy_ref) const {
+    return kernels::largest_state_growth(m_work, m_mesh.node_count, rho_ref, energy_ref);
   }
   /// \brief "[grid G, ]node N (x = .., y = .., z = ..)": where a diagnostic points (the
   ///        Chimera grid, the solver's node index and the node's coordinates).

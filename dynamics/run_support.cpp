@@ -73,12 +73,12 @@ std::string residual_growth_message(double drop, const TimeSettings& time,
       -drop, time.divergence_orders, where);
 }
 
-std::string speed_growth_message(double speed, double reference, const TimeSettings& time,
-                                 const std::string& where) {
+std::string state_growth_message(double growth, double rho_ref, double energy_ref,
+                                 const TimeSettings& time, const std::string& where) {
   return fmt::format(
-      "the wave speed |u| + c = {:.4g} at {} exceeds {:g} x the fastest of the initial state "
-      "({:.4g}; time.divergence_speed_factor)",
-      speed, where, time.divergence_speed_factor, reference);
+      "the density or total energy at {} grew to {:.3g} x the initial state's largest (density "
+      "{:.4g}, energy {:.4g}; time.divergence_growth_factor {:g})",
+      where, growth, rho_ref, energy_ref, time.divergence_growth_factor);
 }
 
 std::string progress_head(const StepRecord& record, double drop) {

@@ -41,10 +41,10 @@ double relative_residuals(StepRecord& record, std::vector<double>& first);
 ///        above its first step's (`drop` is relative_residuals()'s, negative for a rise).
 bool residual_diverged(double drop, const TimeSettings& time);
 
-/// \brief The message of a run stopped by time.divergence_speed_factor: the wave speed `speed`
-///        at `where` against the initial state's fastest, `reference`.
-std::string speed_growth_message(double speed, double reference, const TimeSettings& time,
-                                 const std::string& where);
+/// \brief The message of a run stopped by time.divergence_growth_factor: the density or energy
+///        at `where` grew to `growth` times the initial state's largest (`rho_ref`, `energy_ref`).
+std::string state_growth_message(double growth, double rho_ref, double energy_ref,
+                                 const TimeSettings& time, const std::string& where);
 
 /// \brief The message of residual_diverged(), naming `where` the largest density residual is.
 std::string residual_growth_message(double drop, const TimeSettings& time,

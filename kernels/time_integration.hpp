@@ -8,6 +8,7 @@
 #include "kernels/view_arguments.hpp"
 
 #include <cfloat>
+#include <utility>
 
 namespace redyn::kernels {
 
@@ -102,41 +103,52 @@ NodeValue largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
   return largest;
 }
 
-/// \brief The node with the largest wave speed |u| + c of its state (a run whose speeds grow
-///        without bound diverges, also while every state stays positive): the maximum, then
-///        the smallest node index holding it, both exact reductions. A state that is not
-///        physical counts as DBL_MAX fast. -1 for an empty mesh.
+/// \brief The node whose density or total energy is the largest multiple of the references
+///        rho_ref, E_ref: max(rho / rho_ref, E / E_ref) (a run whose states grow without bound
+///        diverges, also while every state stays positive): the maximum, then the smallest node
+///        index holding it, both exact reductions. A non-finite state counts as DBL_MAX. -1 for
+///        an empty mesh. Density and energy, not speeds: a near-vacuum node may flash to large
+///        |u| + c and recover, but carries neither mass nor energy.
 template <int Dim, class ExecSpace>
-NodeValue fastest_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count,
-                       const IdealGas& gas) {
+NodeValue largest_state_growth(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count,
+                               double rho_ref, double energy_ref) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const auto u = w.conservative;
-  const auto speed = KOKKOS_LAMBDA(const Index i) {
-    const Primitive<Dim> p = to_primitive(load_conservative<Dim>(u, i), gas);
-    if (!is_physical(p)) return DBL_MAX;
-    double q = 0.0;
-    for (int k = 0; k < Dim; ++k) q += p.u[k] * p.u[k];
-    return compat::sqrt(q) + gas.sound_speed(p.rho, p.p);
+  const double to_rho = 1.0 / rho_ref, to_energy = 1.0 / energy_ref;
+  const auto growth = KOKKOS_LAMBDA(const Index i) {
+    const double a = u(i, 0) * to_rho, b = u(i, Dim + 1) * to_energy;
+    // NaN fails every comparison, infinity the bounds: both count as DBL_MAX.
+    const bool finite = a >= -DBL_MAX && a <= DBL_MAX && b >= -DBL_MAX && b <= DBL_MAX;
+    return finite ? (a > b ? a : b) : DBL_MAX;
   };
   double value = 0.0;
   Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::fastest_node"), Policy(0, node_count),
+      REDYN_LABEL("kernels::largest_state_growth"), Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, double& m) {
-        const double x = speed(i);
+        const double x = growth(i);
         m = x > m ? x : m;
       },
       Kokkos::Max<double>(value));
   Index node = node_count;
   Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::fastest_node_index"), Policy(0, node_count),
+      REDYN_LABEL("kernels::largest_state_growth_node"), Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
-        if (speed(i) == value && i < m) m = i;
+        if (growth(i) == value && i < m) m = i;
       },
       Kokkos::Min<Index>(node));
-  NodeValue fastest;
-  fastest.node = node < node_count ? node : -1;
-  fastest.value = value;
-  return fastest;
+  NodeValue largest;
+  largest.node = node < node_count ? node : -1;
+  largest.value = value;
+  return largest;
+}
+
+/// \brief The largest density and total energy of the state (the references of
+///        largest_state_growth()).
+template <int Dim, class ExecSpace>
+std::pair<double, double> largest_density_and_energy(const FlowWorkspace<Dim, ExecSpace>& w,
+                                                     Index node_count) {
+  return {largest_state_growth(w, node_count, 1.0, DBL_MAX).value,
+          largest_state_growth(w, node_count, DBL_MAX, 1.0).value};
 }
 
 /// \brief Smallest local time step (the global step of time-accurate runs): exact, so

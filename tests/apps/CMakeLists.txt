@@ -1,6 +1,6 @@
 # Command-line tests of the redyn executable (driven by Debian's /usr/bin/python3).
 foreach(case json_report threads_identical generate_cgnscheck bad_inputs divergence
-             residual_growth speed_growth)
+             residual_growth state_growth)
   add_test(NAME "redyn_cli.${case}"
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_redyn_cli.py $<TARGET_FILE:redyn>
             "${CGNSCHECK_EXECUTABLE}" "${REDYN_SHARED_MESHES}" ${case})

@@ -169,8 +169,8 @@ def check_residual_growth(tmp):
     second order, CFL 200 from the first step) blows up with every state physical: its density
     residual rises from 112 to about 925 (0.92 orders; 7500 with `implicit_jacobian:
     matrix_free`) and stays there. Without the check it runs to max_steps and exits 0 (unless
-    the wave-speed check stops it: by step 34 one node moves at |u| + c = 160, 100 x the free
-    stream's, so that check is set out of reach here); with
+    the state-growth check stops it: at step 79 a far-field node's density or energy is 1170 x
+    the free stream's, so that check is set out of reach here); with
     time.divergence_orders 0.5 it must stop as diverged with exit 1,
     one error line naming the rise and the node with the largest residual, on 1 and 2 threads
     alike, and leave a last good solution. On several grids the message names the grid."""
@@ -182,7 +182,8 @@ freestream: {mach: 0.5, alpha_deg: 1.25}
 boundaries: {wall: {type: slip_wall}, farfield: {type: farfield}}
 numerics: {flux: roe, order: 2, gradient: green_gauss, limiter: none}
 time: {mode: steady, scheme: implicit, implicit_sweeps: 4, cfl: 200, max_steps: 100,
-       residual_drop_orders: 12, divergence_orders: 0.5, divergence_speed_factor: 1e9}
+       residual_drop_orders: 12, divergence_orders: 0.5,
+       divergence_growth_factor: 1e9}
 output: {progress: never}
 """)
     messages = []
@@ -235,34 +236,33 @@ output: {progress: never}
 
 
 
-def check_speed_growth(tmp):
-    """time.divergence_speed_factor stops every run (time-accurate ones too, whose residual is
-    not checked) whose wave speed |u| + c outgrows the initial state's fastest. Sod's shock tube
-    starts at sqrt(1.4) = 1.183 (the left state at rest) and reaches about 1.93 behind the
-    shock (u* + c = 0.927 + 1.0): with the factor 1.5 it stops within a few steps, exit 1, one
-    error line naming the speed, the bound and the node, the same on 1 and 2 threads, and
-    leaves a last good solution; with the default (100) the same case runs to its end time
-    (case.sod). On several grids the message names the grid."""
-    case = os.path.join(tmp, "speeding.yaml")
+def check_state_growth(tmp):
+    """time.divergence_growth_factor stops every run (time-accurate ones too, whose residual is
+    not checked) whose density or total energy outgrows the initial state's largest. Behind the
+    Mach 20 ramp's shock density and energy are about 5.6 and 5.3 times the free stream's: with
+    the factor 2 a time-accurate run stops within a few steps, exit 1, one error line naming
+    the growth, the references and the node, the same on 1 and 2 threads, and leaves a last
+    good solution; with the default (1000) the same flow runs (case.ramp_m20). On several grids
+    the message names the grid."""
+    case = os.path.join(tmp, "growing_state.yaml")
     with open(case, "w") as f:
-        f.write("""name: speeding
-mesh: "rectangle(x0=0,x1=1,y0=0,y1=0.0025,nx=100,ny=1,type=quad)"
-freestream: {mach: 0, density: 1, pressure: 1}
-initial: {type: riemann, axis: x, position: 0.5, left: {density: 1, velocity: [0, 0], pressure: 1},
-          right: {density: 0.125, velocity: [0, 0], pressure: 0.1}}
-boundaries: {xmin: {type: slip_wall}, xmax: {type: slip_wall}, ymin: {type: symmetry},
-             ymax: {type: symmetry}}
-numerics: {flux: hllc, order: 1}
-time: {mode: unsteady, cfl: 0.8, end_time: 0.2, max_steps: 1000, divergence_speed_factor: 1.5}
+        f.write("""name: growing_state
+mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad)"
+freestream: {mach: 20, alpha_deg: 0}
+boundaries: {inflow: {type: supersonic_inflow}, outflow: {type: supersonic_outflow},
+             wall: {type: slip_wall}, symmetry: {type: supersonic_outflow}}
+numerics: {flux: ausm+up, order: 1}
+time: {mode: unsteady, cfl: 0.8, end_time: 1, max_steps: 1000, divergence_growth_factor: 2}
 output: {progress: never}
 """)
     messages = []
     for threads in (1, 2):
-        out = os.path.join(tmp, f"speeding{threads}")
+        out = os.path.join(tmp, f"growing_state{threads}")
         line = failing_run(case, out, threads=threads)
-        for needle in ("redyn: error:", "speeding.yaml: step ", "the wave speed |u| + c = ",
-                       " at node ", "(x = ", "exceeds 1.5 x the fastest of the initial state (1.183;",
-                       "time.divergence_speed_factor", "last good solution is in"):
+        for needle in ("redyn: error:", "growing_state.yaml: step ",
+                       "the density or total energy at node ", "(x = ",
+                       " x the initial state's largest (density 1, energy 201.8;",
+                       "time.divergence_growth_factor 2)", "last good solution is in"):
             if needle not in line:
                 fail(f"'{needle}' not in {line!r}")
         with open(os.path.join(out, "summary.json")) as f:
@@ -274,11 +274,10 @@ output: {progress: never}
         messages.append(line.replace(out, "OUT"))
     if messages[0] != messages[1]:
         fail(f"1 and 2 threads stop differently: {messages}")
-    # Chimera: the Mach 20 ramp on two grids; the impulsive start's reflection at the ramp
-    # raises |u| + c above the free stream's 21 at once.
-    case = os.path.join(tmp, "speeding_chimera.yaml")
+    # Chimera: the same flow on two grids.
+    case = os.path.join(tmp, "growing_state_chimera.yaml")
     with open(case, "w") as f:
-        f.write("""name: speeding_chimera
+        f.write("""name: growing_state_chimera
 grids:
   - name: upstream
     mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
@@ -294,12 +293,12 @@ chimera:
        coupling: extrapolation}
 freestream: {mach: 20, alpha_deg: 0}
 numerics: {flux: ausm+up, order: 1}
-time: {mode: steady, cfl: 0.8, max_steps: 30, divergence_speed_factor: 1.001}
+time: {mode: steady, cfl: 0.8, max_steps: 100, divergence_growth_factor: 2}
 output: {progress: never}
 """)
-    line = failing_run(case, os.path.join(tmp, "speeding_chimera"), threads=1)
-    for needle in ("speeding_chimera.yaml: step ", "the wave speed |u| + c = ", " at grid ",
-                   ", node ", "exceeds 1.001 x the fastest of the initial state (21;"):
+    line = failing_run(case, os.path.join(tmp, "growing_state_chimera"), threads=1)
+    for needle in ("growing_state_chimera.yaml: step ", "the density or total energy at grid ",
+                   ", node ", "time.divergence_growth_factor 2)"):
         if needle not in line:
             fail(f"'{needle}' not in {line!r}")
 
@@ -307,7 +306,7 @@ with tempfile.TemporaryDirectory() as tmp:
     {"json_report": check_json_report,
      "divergence": lambda: check_divergence(tmp),
      "residual_growth": lambda: check_residual_growth(tmp),
-     "speed_growth": lambda: check_speed_growth(tmp),
+     "state_growth": lambda: check_state_growth(tmp),
      "threads_identical": check_threads_identical,
      "generate_cgnscheck": lambda: check_generate_passes_cgnscheck(tmp),
      "bad_inputs": lambda: check_bad_inputs(tmp)}[case]()

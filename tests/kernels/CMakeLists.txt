@@ -11,3 +11,5 @@ redyn_add_test(NAME test_edge_fluxes SOURCES test_edge_fluxes.cpp LABELS unit
   LINK redyn::mesh redyn::kernels)
 redyn_add_test(NAME test_admissibility_fallback SOURCES test_admissibility_fallback.cpp
   LABELS unit LINK redyn::mesh redyn::kernels)
+redyn_add_test(NAME test_divergence_checks SOURCES test_divergence_checks.cpp LABELS unit
+  LINK redyn::kernels)
