@@ -8,6 +8,7 @@
 #include "kernels/view_arguments.hpp"
 
 #include <cfloat>
+#include <string>
 #include <utility>
 
 namespace redyn::kernels {
@@ -67,79 +68,76 @@ Index first_invalid_node(const FlowWorkspace<Dim, ExecSpace>& w, Index node_coun
 }
 
 /// \brief A node and the value there of a per-node quantity (the largest of it: the density
-///        residual per unit volume, the wave speed).
+///        residual per unit volume, the state growth).
 struct NodeValue {
   Index node = -1;
   double value = 0.0;
 };
 
-/// \brief The node with the largest |R_rho| / V (where a diverging iteration blows up first):
-///        the maximum, then the smallest node index holding it; both reductions are exact, so
-///        every backend and thread count names the same node. -1 for an empty mesh.
-template <int Dim, class ExecSpace>
-NodeValue largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
-                                   const ViewArgument<const double*, ExecSpace>& volumes,
-                                   Index node_count) {
+namespace detail {
+/// The largest of `quantity(i)` over the nodes, then the smallest node index holding it: both
+/// reductions exact, so every backend and thread count names the same node (-1 when empty).
+template <class ExecSpace, class Quantity>
+NodeValue largest_at_node(Index node_count, const Quantity& quantity, const std::string& label,
+                          const std::string& node_label) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  const auto r = w.residual;
-  NodeValue largest;
   double value = 0.0;
   Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::largest_density_residual"), Policy(0, node_count),
+      label, Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, double& m) {
-        const double x = compat::abs(r(i, 0) / volumes(i));
+        const double x = quantity(i);
         m = x > m ? x : m;
       },
       Kokkos::Max<double>(value));
   Index node = node_count;
   Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::largest_density_residual_node"), Policy(0, node_count),
+      node_label, Policy(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& m) {
-        if (compat::abs(r(i, 0) / volumes(i)) == value && i < m) m = i;
+        if (quantity(i) == value && i < m) m = i;
       },
       Kokkos::Min<Index>(node));
+  NodeValue largest;
   largest.node = node < node_count ? node : -1;
   largest.value = value;
   return largest;
 }
+}  // namespace detail
+
+/// \brief The node with the largest |R_rho| / V (where a diverging iteration blows up first),
+///        and that value (detail::largest_at_node).
+template <int Dim, class ExecSpace>
+NodeValue largest_density_residual(const FlowWorkspace<Dim, ExecSpace>& w,
+                                   const ViewArgument<const double*, ExecSpace>& volumes,
+                                   Index node_count) {
+  const auto r = w.residual;
+  const auto v = volumes;
+  return detail::largest_at_node<ExecSpace>(
+      node_count, KOKKOS_LAMBDA(const Index i) { return compat::abs(r(i, 0) / v(i)); },
+      REDYN_LABEL("kernels::largest_density_residual"),
+      REDYN_LABEL("kernels::largest_density_residual_node"));
+}
 
 /// \brief The node whose density or total energy is the largest multiple of the references
 ///        rho_ref, E_ref: max(rho / rho_ref, E / E_ref) (a run whose states grow without bound
-///        diverges, also while every state stays positive): the maximum, then the smallest node
-///        index holding it, both exact reductions. A non-finite state counts as DBL_MAX. -1 for
-///        an empty mesh. Density and energy, not speeds: a near-vacuum node may flash to large
-///        |u| + c and recover, but carries neither mass nor energy.
+///        diverges, also while every state stays positive), and that value
+///        (detail::largest_at_node). A non-finite state counts as DBL_MAX. Density and energy,
+///        not speeds: a near-vacuum node may flash to large |u| + c and recover, but carries
+///        neither mass nor energy.
 template <int Dim, class ExecSpace>
 NodeValue largest_state_growth(const FlowWorkspace<Dim, ExecSpace>& w, Index node_count,
                                double rho_ref, double energy_ref) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
   const auto u = w.conservative;
   const double to_rho = 1.0 / rho_ref, to_energy = 1.0 / energy_ref;
-  const auto growth = KOKKOS_LAMBDA(const Index i) {
-    const double a = u(i, 0) * to_rho, b = u(i, Dim + 1) * to_energy;
-    // NaN fails every comparison, infinity the bounds: both count as DBL_MAX.
-    const bool finite = a >= -DBL_MAX && a <= DBL_MAX && b >= -DBL_MAX && b <= DBL_MAX;
-    return finite ? (a > b ? a : b) : DBL_MAX;
-  };
-  double value = 0.0;
-  Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::largest_state_growth"), Policy(0, node_count),
-      KOKKOS_LAMBDA(const Index i, double& m) {
-        const double x = growth(i);
-        m = x > m ? x : m;
+  return detail::largest_at_node<ExecSpace>(
+      node_count,
+      KOKKOS_LAMBDA(const Index i) {
+        const double a = u(i, 0) * to_rho, b = u(i, Dim + 1) * to_energy;
+        // NaN fails every comparison, infinity the bounds: both count as DBL_MAX.
+        const bool finite = a >= -DBL_MAX && a <= DBL_MAX && b >= -DBL_MAX && b <= DBL_MAX;
+        return finite ? (a > b ? a : b) : DBL_MAX;
       },
-      Kokkos::Max<double>(value));
-  Index node = node_count;
-  Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::largest_state_growth_node"), Policy(0, node_count),
-      KOKKOS_LAMBDA(const Index i, Index& m) {
-        if (growth(i) == value && i < m) m = i;
-      },
-      Kokkos::Min<Index>(node));
-  NodeValue largest;
-  largest.node = node < node_count ? node : -1;
-  largest.value = value;
-  return largest;
+      REDYN_LABEL("kernels::largest_state_growth"),
+      REDYN_LABEL("kernels::largest_state_growth_node"));
 }
 
 /// \brief The largest density and total energy of the state (the references of

@@ -164,6 +164,27 @@ output: {progress: never}
                 fail(f"the last good solution's {name} is not finite and positive")
 
 
+def check_diverged_alike(case, tmp, name, needles):
+    """`case` stops as diverged before step 100 on 1 and 2 threads alike: exit 1, one error
+    line holding every needle, stop reason `diverged` and a last good solution."""
+    messages = []
+    for threads in (1, 2):
+        out = os.path.join(tmp, f"{name}{threads}")
+        line = failing_run(case, out, threads=threads)
+        for needle in needles:
+            if needle not in line:
+                fail(f"'{needle}' not in {line!r}")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
+            fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
+        if not os.path.exists(os.path.join(out, "solution.cgns")):
+            fail("no last good solution.cgns")
+        messages.append(line.replace(out, "OUT"))
+    if messages[0] != messages[1]:
+        fail(f"1 and 2 threads stop differently: {messages}")
+
+
 def check_residual_growth(tmp):
     """A steady implicit iteration beyond the CFL its Jacobian bounds (coarse NACA 0012, M 0.5,
     second order, CFL 200 from the first step) blows up with every state physical: its density
@@ -186,24 +207,10 @@ time: {mode: steady, scheme: implicit, implicit_sweeps: 4, cfl: 200, max_steps: 
        divergence_growth_factor: 1e9}
 output: {progress: never}
 """)
-    messages = []
-    for threads in (1, 2):
-        out = os.path.join(tmp, f"growing{threads}")
-        line = failing_run(case, out, threads=threads)
-        for needle in ("redyn: error:", "growing.yaml: step ", "density residual rose",
-                       "time.divergence_orders 0.5", "the largest is at node ", "(x = ",
-                       "last good solution is in"):
-            if needle not in line:
-                fail(f"'{needle}' not in {line!r}")
-        with open(os.path.join(out, "summary.json")) as f:
-            summary = json.load(f)
-        if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
-            fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
-        if not os.path.exists(os.path.join(out, "solution.cgns")):
-            fail("no last good solution.cgns")
-        messages.append(line.replace(out, "OUT"))
-    if messages[0] != messages[1]:
-        fail(f"1 and 2 threads stop differently: {messages}")
+    check_diverged_alike(case, tmp, "growing",
+                         ("redyn: error:", "growing.yaml: step ", "density residual rose",
+                          "time.divergence_orders 0.5", "the largest is at node ", "(x = ",
+                          "last good solution is in"))
     # Chimera: the message names the grid. A Mach 20 ramp on two grids (eq. (1)) whose density
     # residual rises from its first step to the second: with a threshold of 1e-6 orders the
     # run stops at step 2, naming the downstream grid's outflow corner.
@@ -255,25 +262,11 @@ numerics: {flux: ausm+up, order: 1}
 time: {mode: unsteady, cfl: 0.8, end_time: 1, max_steps: 1000, divergence_growth_factor: 2}
 output: {progress: never}
 """)
-    messages = []
-    for threads in (1, 2):
-        out = os.path.join(tmp, f"growing_state{threads}")
-        line = failing_run(case, out, threads=threads)
-        for needle in ("redyn: error:", "growing_state.yaml: step ",
-                       "the density or total energy at node ", "(x = ",
-                       " x the initial state's largest (density 1, energy 201.8;",
-                       "time.divergence_growth_factor 2)", "last good solution is in"):
-            if needle not in line:
-                fail(f"'{needle}' not in {line!r}")
-        with open(os.path.join(out, "summary.json")) as f:
-            summary = json.load(f)
-        if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
-            fail(f"stop reason {summary['stop_reason']!r} after {summary['iterations']} steps")
-        if not os.path.exists(os.path.join(out, "solution.cgns")):
-            fail("no last good solution.cgns")
-        messages.append(line.replace(out, "OUT"))
-    if messages[0] != messages[1]:
-        fail(f"1 and 2 threads stop differently: {messages}")
+    check_diverged_alike(case, tmp, "growing_state",
+                         ("redyn: error:", "growing_state.yaml: step ",
+                          "the density or total energy at node ", "(x = ",
+                          " x the initial state's largest (density 1, energy 201.8;",
+                          "time.divergence_growth_factor 2)", "last good solution is in"))
     # Chimera: the same flow on two grids.
     case = os.path.join(tmp, "growing_state_chimera.yaml")
     with open(case, "w") as f:

@@ -133,6 +133,21 @@ auto fill_sine_residual(const SmoothStateCase& c) {
   return residual;
 }
 
+/// The time settings of a first-order implicit steady run: `sweeps` sweeps, the CFL number
+/// ramped from cfl_start to cfl over `ramp` steps, at most max_steps, stopping at `orders`.
+void implicit_steady(dynamics::FlowCase& c, double cfl, double cfl_start, int ramp, int max_steps,
+                     double orders) {
+  c.numerics.order = 1;
+  c.time.mode = dynamics::TimeSettings::Mode::Steady;
+  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
+  c.time.implicit_sweeps = 6;
+  c.time.cfl = cfl;
+  c.time.cfl_start = cfl_start;
+  c.time.cfl_ramp_steps = ramp;
+  c.time.max_steps = max_steps;
+  c.time.residual_drop_orders = orders;
+}
+
 }  // namespace
 
 TEST_CASE("implicit diagonal block by finite differences matches the analytic Jacobian", "[unit]") {
@@ -514,16 +529,8 @@ TEST_CASE("implicit steady iteration past a Mach 3 capsule converges (local CFL,
   const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
   const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
   dynamics::FlowCase c = dynamics::test::airfoil_flow_case(3.0, 45.0);
-  c.numerics.order = 1;
   c.numerics.flux = dynamics::NumericsSettings::Flux::AusmPlusUp;
-  c.time.mode = dynamics::TimeSettings::Mode::Steady;
-  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
-  c.time.implicit_sweeps = 6;
-  c.time.cfl = 5.0;
-  c.time.cfl_start = 0.2;
-  c.time.cfl_ramp_steps = 100;
-  c.time.max_steps = 300;
-  c.time.residual_drop_orders = 3.0;
+  implicit_steady(c, 5.0, 0.2, 100, 300, 3.0);
   double largest_pressure = 0.0;
   dynamics::RunObserver observer;
   observer.on_solution = [&](const dynamics::SolutionSnapshot& s) {
@@ -548,15 +555,7 @@ TEST_CASE("first-order implicit steady solver converges 8 orders on a small subs
   c.boundaries["wall"].kind = dynamics::BoundarySettings::Kind::SlipWall;
   c.boundaries["farfield"].kind = dynamics::BoundarySettings::Kind::Farfield;
   c.loads.patches = {"wall"};
-  c.numerics.order = 1;
-  c.time.mode = dynamics::TimeSettings::Mode::Steady;
-  c.time.steady_scheme = dynamics::TimeSettings::SteadyScheme::Implicit;
-  c.time.implicit_sweeps = 6;
-  c.time.cfl = 1000.0;
-  c.time.cfl_start = 2.0;
-  c.time.cfl_ramp_steps = 50;
-  c.time.max_steps = 400;
-  c.time.residual_drop_orders = 8.0;
+  implicit_steady(c, 1000.0, 2.0, 50, 400, 8.0);
   const dynamics::RunResult r = dynamics::run_flow_case(c, zone, {});
   INFO(r.stop_reason << " after " << r.iterations << " steps");
   CHECK(r.converged);

@@ -66,8 +66,8 @@ TEST_CASE("state growth: largest of rho / rho_ref and E / E_ref, smallest index 
   CHECK(g.node == 300);
   CHECK(g.value == Approx(40.0).epsilon(1e-15));
   // Non-finite density or energy: DBL_MAX, the first such node.
-  for (const double bad : {std::numeric_limits<double>::quiet_NaN(),
-                           std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     for (const int first : {0, 3}) {
       fill(w, n, [&](mesh::Index i, auto& u) {
         if (i == 612) u(i, first) = bad;
