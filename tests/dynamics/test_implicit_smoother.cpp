@@ -544,6 +544,45 @@ TEST_CASE("implicit steady iteration past a Mach 3 capsule converges (local CFL,
   CHECK(largest_pressure / r.freestream_pressure == Approx(12.061).epsilon(0.02));
 }
 
+TEST_CASE("3-D implicit steady iteration past a Mach 3 capsule gives the explicit one's loads",
+          "[unit]") {
+  // The 3-D capsule at Mach 3 and 20 degrees, first order, AUSM+-up: before the local CFL
+  // factors and the point-explicit step the implicit run (CFL ramped to 5) ended its 400 steps
+  // with CX = 2997 (exit 0, every state positive); the explicit multistage run gives 7.714.
+  const std::string spec = "capsule3d(surface_cells=32,normal_cells=10,quad_layers=3,segments=8)";
+  const mesh::Mesh generated = mesh::generate_mesh(mesh::parse_generator_spec(spec));
+  const mesh::PreparedZone zone = mesh::prepare_zone(generated.zones[0], spec);
+  dynamics::FlowCase implicit = dynamics::test::airfoil_flow_case(3.0, 20.0);
+  implicit.numerics.flux = dynamics::NumericsSettings::Flux::AusmPlusUp;
+  dynamics::FlowCase explicit_case = implicit;
+  implicit_steady(implicit, 5.0, 0.2, 100, 400, 4.0);
+  explicit_case.numerics.order = 1;
+  explicit_case.time.mode = dynamics::TimeSettings::Mode::Steady;
+  explicit_case.time.cfl = 0.8;
+  explicit_case.time.cfl_start = 0.2;
+  explicit_case.time.cfl_ramp_steps = 100;
+  explicit_case.time.max_steps = 3000;
+  explicit_case.time.residual_drop_orders = 4.0;
+  const dynamics::RunResult a = dynamics::run_flow_case(implicit, zone, {});
+  const dynamics::RunResult b = dynamics::run_flow_case(explicit_case, zone, {});
+  const auto coefficient = [](const dynamics::RunResult& r, const std::string& name) {
+    for (const auto& [key, value] : r.coefficients) {
+      if (key == name) return value;
+    }
+    FAIL("no coefficient " << name);
+    return 0.0;
+  };
+  INFO("implicit: " << a.stop_reason << ", " << a.residual_drop_orders << " orders; explicit: "
+                    << b.stop_reason << ", " << b.residual_drop_orders << " orders");
+  CHECK(a.stop_reason != "diverged");
+  CHECK(a.residual_drop_orders >= 3.0);
+  CHECK(b.residual_drop_orders >= 3.0);
+  for (const char* name : {"CX", "CY", "Cm"}) {
+    INFO(name);
+    CHECK(coefficient(a, name) == Approx(coefficient(b, name)).epsilon(1e-3));
+  }
+}
+
 TEST_CASE("first-order implicit steady solver converges 8 orders on a small subsonic case",
           "[unit]") {
   const std::string spec = "cylinder(level=coarse,surface_cells=48,normal_cells=16,quad_layers=4)";
