@@ -164,6 +164,30 @@ output: {progress: never}
                 fail(f"the last good solution's {name} is not finite and positive")
 
 
+def ramp_chimera_case(tmp, name, time):
+    """Writes tmp/name.yaml: the Mach 20 ramp on two grids (eq. (1), first order), with the
+    given time settings; returns its path."""
+    case = os.path.join(tmp, f"{name}.yaml")
+    with open(case, "w") as f:
+        f.write(f"name: {name}\n" + """grids:
+  - name: upstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
+    boundaries: {inflow: {type: supersonic_inflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+  - name: downstream
+    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=25,type=quad,x_begin=0.6)"
+    boundaries: {outflow: {type: supersonic_outflow}, wall: {type: slip_wall},
+                 symmetry: {type: supersonic_outflow}}
+chimera:
+  interfaces:
+    - {name: cut, a: {grid: upstream, patch: interface}, b: {grid: downstream, patch: interface},
+       coupling: extrapolation}
+freestream: {mach: 20, alpha_deg: 0}
+numerics: {flux: ausm+up, order: 1}
+""" + f"time: {time}\noutput: {{progress: never}}\n")
+    return case
+
+
 def check_diverged_alike(case, tmp, name, needles):
     """`case` stops as diverged before step 100 on 1 and 2 threads alike: exit 1, one error
     line holding every needle, stop reason `diverged` and a last good solution."""
@@ -214,27 +238,8 @@ output: {progress: never}
     # Chimera: the message names the grid. A Mach 20 ramp on two grids (eq. (1)) whose density
     # residual rises from its first step to the second: with a threshold of 1e-6 orders the
     # run stops at step 2, naming the downstream grid's outflow corner.
-    case = os.path.join(tmp, "growing_chimera.yaml")
-    with open(case, "w") as f:
-        f.write("""name: growing_chimera
-grids:
-  - name: upstream
-    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
-    boundaries: {inflow: {type: supersonic_inflow}, wall: {type: slip_wall},
-                 symmetry: {type: supersonic_outflow}}
-  - name: downstream
-    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=25,type=quad,x_begin=0.6)"
-    boundaries: {outflow: {type: supersonic_outflow}, wall: {type: slip_wall},
-                 symmetry: {type: supersonic_outflow}}
-chimera:
-  interfaces:
-    - {name: cut, a: {grid: upstream, patch: interface}, b: {grid: downstream, patch: interface},
-       coupling: extrapolation}
-freestream: {mach: 20, alpha_deg: 0}
-numerics: {flux: ausm+up, order: 1}
-time: {mode: steady, cfl: 0.8, max_steps: 30, divergence_orders: 0.000001}
-output: {progress: never}
-""")
+    case = ramp_chimera_case(tmp, "growing_chimera",
+                             "{mode: steady, cfl: 0.8, max_steps: 30, divergence_orders: 0.000001}")
     line = failing_run(case, os.path.join(tmp, "growing_chimera"), threads=1)
     for needle in ("growing_chimera.yaml: step 2: ", "density residual rose",
                    "the largest is at grid downstream, node ", "(x = 1.000000"):
@@ -268,32 +273,14 @@ output: {progress: never}
                           " x the initial state's largest (density 1, energy 201.8;",
                           "time.divergence_growth_factor 2)", "last good solution is in"))
     # Chimera: the same flow on two grids.
-    case = os.path.join(tmp, "growing_state_chimera.yaml")
-    with open(case, "w") as f:
-        f.write("""name: growing_state_chimera
-grids:
-  - name: upstream
-    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=30,type=quad,x_end=0.6)"
-    boundaries: {inflow: {type: supersonic_inflow}, wall: {type: slip_wall},
-                 symmetry: {type: supersonic_outflow}}
-  - name: downstream
-    mesh: "ramp(length=1,height=0.8,ramp_start=0.3,angle=40,nx=40,ny=25,type=quad,x_begin=0.6)"
-    boundaries: {outflow: {type: supersonic_outflow}, wall: {type: slip_wall},
-                 symmetry: {type: supersonic_outflow}}
-chimera:
-  interfaces:
-    - {name: cut, a: {grid: upstream, patch: interface}, b: {grid: downstream, patch: interface},
-       coupling: extrapolation}
-freestream: {mach: 20, alpha_deg: 0}
-numerics: {flux: ausm+up, order: 1}
-time: {mode: steady, cfl: 0.8, max_steps: 100, divergence_growth_factor: 2}
-output: {progress: never}
-""")
+    case = ramp_chimera_case(tmp, "growing_state_chimera",
+                             "{mode: steady, cfl: 0.8, max_steps: 100, divergence_growth_factor: 2}")
     line = failing_run(case, os.path.join(tmp, "growing_state_chimera"), threads=1)
     for needle in ("growing_state_chimera.yaml: step ", "the density or total energy at grid ",
                    ", node ", "time.divergence_growth_factor 2)"):
         if needle not in line:
             fail(f"'{needle}' not in {line!r}")
+
 
 with tempfile.TemporaryDirectory() as tmp:
     {"json_report": check_json_report,
