@@ -648,8 +648,9 @@ void scale_implicit_time_steps(const FlowWorkspace<Dim, ExecSpace>& w,
 /// \brief U <- U + a_i dU with a_i from detail::node_relaxation() (options.max_relative_change),
 ///        so a start-up transient cannot make the state non-physical; with
 ///        options.uniform_relaxation every node takes a = min_i a_i instead, a damped Newton
-///        step. A steady solution does not depend on a_i. With `point_explicit` (per-node
-///        relaxation only), a node with a_i = 0 takes its point-explicit step. With
+///        step. A steady solution does not depend on a_i. With `point_explicit`, a node with
+///        a_i = 0 takes its point-explicit step (or stays, if that is not physical) and, with
+///        uniform relaxation, does not enter the minimum. With
 ///        options.adapt_local_cfl every node's local CFL factor follows whether it was relaxed
 ///        (a point-explicit node counts as relaxed).
 template <int Dim, class ExecSpace>
@@ -664,8 +665,17 @@ CorrectionReport apply_implicit_correction(
   const ImplicitOptions options = s.options;
   const bool adapt = options.adapt_local_cfl;
   const auto local_cfl = s.local_cfl;
+  const auto residual = w.residual;
+  const auto time_step = w.time_step;
+  const auto volumes = point_explicit.volumes;
+  const double ratio = point_explicit.step_ratio;
+  const double c_t = point_explicit.time_derivative_coefficient;
+  const bool uniform = options.uniform_relaxation;
   CorrectionReport report;
-  if (s.options.uniform_relaxation) {
+  if (uniform) {
+    // The smallest a_i, over the nodes that take their correction at all (with the
+    // point-explicit step on, a node with a_i = 0 takes that step instead of stopping every
+    // node's update).
     Kokkos::parallel_reduce(
         REDYN_LABEL("kernels::implicit_relaxation_factor"),
         Kokkos::RangePolicy<ExecSpace>(0, node_count),
@@ -673,34 +683,18 @@ CorrectionReport apply_implicit_correction(
           double d[nvar];
           for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
           const double a = detail::node_relaxation(load_conservative<Dim>(u, i), d, bound, gas);
-          if (a < smallest) smallest = a;
+          if (a < smallest && (a > 0.0 || !(ratio > 0.0))) smallest = a;
         },
         Kokkos::Min<double>(report.factor));
-    const double a = report.factor;
-    // The count is the per-node one (how many nodes set or shared the limit); one reducer per
-    // reduction, as Kokkos 3.4 has no multi-reducer parallel_reduce.
-    Kokkos::parallel_reduce(
-        REDYN_LABEL("kernels::implicit_apply_uniform_correction"),
-        Kokkos::RangePolicy<ExecSpace>(0, node_count),
-        KOKKOS_LAMBDA(const Index i, Index& count) {
-          const Conservative<Dim> q = load_conservative<Dim>(u, i);
-          double d[nvar];
-          for (int v = 0; v < nvar; ++v) d[v] = du(i, v);
-          const bool relaxed = detail::node_relaxation(q, d, bound, gas) < 1.0;
-          if (relaxed) ++count;
-          if (adapt) local_cfl(i) = detail::adapted_cfl_factor(local_cfl(i), relaxed, options);
-          store(u, i, detail::add_scaled(q, a, d));
-        },
-        report.relaxed_nodes);
-    return report;
+    // (No node in the minimum, e.g. every one point-explicit: nothing is scaled by it.)
+    report.factor = report.factor < 1.0 ? report.factor : 1.0;
   }
-  const auto residual = w.residual;
-  const auto time_step = w.time_step;
-  const auto volumes = point_explicit.volumes;
-  const double ratio = point_explicit.step_ratio;
-  const double c_t = point_explicit.time_derivative_coefficient;
+  const double uniform_factor = report.factor;
+  // The count is the per-node one (for uniform relaxation: how many nodes set or shared the
+  // limit); one reducer per reduction, as Kokkos 3.4 has no multi-reducer parallel_reduce.
   Kokkos::parallel_reduce(
-      REDYN_LABEL("kernels::implicit_apply_correction"),
+      uniform ? REDYN_LABEL("kernels::implicit_apply_uniform_correction")
+              : REDYN_LABEL("kernels::implicit_apply_correction"),
       Kokkos::RangePolicy<ExecSpace>(0, node_count),
       KOKKOS_LAMBDA(const Index i, Index& count) {
         const Conservative<Dim> q = load_conservative<Dim>(u, i);
@@ -719,10 +713,10 @@ CorrectionReport apply_implicit_correction(
               detail::add_scaled(q, -1.0 / (volumes(i) * (1.0 / dtau + c_t)), r);
           if (is_physical(to_primitive(step, gas))) {
             store(u, i, step);
-            return;
           }
+          return;
         }
-        store(u, i, detail::add_scaled(q, a, d));
+        store(u, i, detail::add_scaled(q, uniform ? uniform_factor : a, d));
       },
       report.relaxed_nodes);
   return report;

@@ -433,10 +433,12 @@ TEST_CASE("point-explicit step where no part of a correction fits; local CFL fac
   // residual(3): what the explicit step takes (a little mass and energy in, so physical); huge:
   // a step that would make node 3 non-physical, so it stays.
   const auto run = [&](double point_ratio, double residual_scale, bool adapt,
-                       std::vector<double>& density, std::vector<double>& factor) {
+                       std::vector<double>& density, std::vector<double>& factor,
+                       bool uniform = false) {
     const auto work = kernels::make_flow_workspace(dmesh);
     kernels::ImplicitOptions options;
     options.adapt_local_cfl = adapt;
+    options.uniform_relaxation = uniform;
     auto smoother = kernels::make_implicit_smoother(
         dmesh, mesh::colour_nodes(dmesh.node_count, zone.metrics.edges), {}, options);
     auto u = Kokkos::create_mirror_view(work.conservative);
@@ -506,6 +508,17 @@ TEST_CASE("point-explicit step where no part of a correction fits; local CFL fac
   CHECK(density[3] == Approx(state(3).first + 0.1 / (1.0 / (ratio * dt) + c_t)).epsilon(1e-14));
   CHECK(factor[3] == 0.5);
   CHECK(factor[5] == 1.0);
+  // Uniform relaxation: node 3 takes the same point-explicit step and stays out of the
+  // minimum, so every other node takes half its correction (node 5's factor), not none.
+  const kernels::CorrectionReport uniform = run(ratio, 1.0, true, density, factor, true);
+  CHECK(uniform.factor == 0.5);
+  CHECK(uniform.relaxed_nodes == 2);
+  CHECK(density[3] ==
+        Approx(state(3).first + 0.1 / (1.0 / (ratio * dt / 0.5) + c_t)).epsilon(1e-14));
+  for (const mesh::Index i : {0, 5, 10}) {
+    INFO("node " << i);
+    CHECK(density[i] == Approx(state(i).first * (1.0 - 0.5 * fraction(i))).epsilon(1e-14));
+  }
   // The factor's law: halved on relaxation down to local_cfl_min, regrown by 1.25 up to 1.
   const kernels::ImplicitOptions o;
   double x = 1.0;
