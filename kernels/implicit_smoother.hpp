@@ -50,8 +50,8 @@ struct ImplicitOptions {
   /// false: each node's correction is scaled by its own factor; true: the whole correction by
   /// the smallest one (the direction of a Newton step is kept).
   bool uniform_relaxation = false;
-  /// Local CFL adaptation (SU2's per-point CFL adaptation, Economon et al., AIAA J. 54(3),
-  /// 2016, doi:10.2514/1.J053813, in the form of its CFL_ADAPT under-relaxation rule): a node
+  /// Local CFL adaptation (as SU2's CFL_ADAPT adapts a CFL number per point from its
+  /// under-relaxation; SU2: Economon et al., AIAA J. 54(3), 2016, doi:10.2514/1.J053813): a node
   /// whose correction had to be relaxed (a_i < 1) takes its next local steps at
   /// local_cfl_decrease times its factor (at least local_cfl_min), one that was not at
   /// local_cfl_increase times (at most 1). The factors multiply the local steps
@@ -594,10 +594,10 @@ struct PointExplicitStep {
   double time_derivative_coefficient = 0.0;
 };
 
-/// \brief The CFL number of the point-explicit step relative to the local step's (the
-///        first-order positivity bound of the explicit update, Perthame & Shu 1996,
-///        doi:10.1007/s002110050187, with the HLLC flux; a bound the other fluxes meet in
-///        practice).
+/// \brief The CFL number of the point-explicit step relative to the local step's: a
+///        first-order explicit update with a positively conservative flux keeps states
+///        physical below a CFL bound of this order (Perthame & Shu 1996,
+///        doi:10.1007/s002110050187); the step is taken only if its state is physical.
 inline constexpr double point_explicit_cfl = 0.5;
 
 namespace detail {
