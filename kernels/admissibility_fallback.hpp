@@ -333,10 +333,7 @@ FallbackCounts apply_admissibility_fallback(
             double start[nvar];
             for (int v = 0; v < nvar; ++v) start[v] = a * u0(i, v);
             if (b != 0.0) {
-              const Conservative<Dim> us = to_conservative(load_primitive<Dim>(prim, i), gas);
-              start[0] += b * us.rho;
-              for (int k = 0; k < Dim; ++k) start[1 + k] += b * us.m[k];
-              start[nvar - 1] += b * us.E;
+              accumulate(start, to_conservative(load_primitive<Dim>(prim, i), gas), b);
             }
             Conservative<Dim> x;
             double r[nvar];

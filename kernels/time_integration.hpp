@@ -145,8 +145,14 @@ NodeValue largest_state_growth(const FlowWorkspace<Dim, ExecSpace>& w, Index nod
 template <int Dim, class ExecSpace>
 std::pair<double, double> largest_density_and_energy(const FlowWorkspace<Dim, ExecSpace>& w,
                                                      Index node_count) {
-  return {largest_state_growth(w, node_count, 1.0, DBL_MAX).value,
-          largest_state_growth(w, node_count, DBL_MAX, 1.0).value};
+  const auto u = w.conservative;
+  const NodeValue rho = detail::largest_at_node<ExecSpace>(
+      node_count, KOKKOS_LAMBDA(const Index i) { return u(i, 0); },
+      REDYN_LABEL("kernels::largest_density"), REDYN_LABEL("kernels::largest_density_node"));
+  const NodeValue energy = detail::largest_at_node<ExecSpace>(
+      node_count, KOKKOS_LAMBDA(const Index i) { return u(i, Dim + 1); },
+      REDYN_LABEL("kernels::largest_energy"), REDYN_LABEL("kernels::largest_energy_node"));
+  return {rho.value, energy.value};
 }
 
 /// \brief Smallest local time step (the global step of time-accurate runs): exact, so

@@ -133,8 +133,8 @@ auto fill_sine_residual(const SmoothStateCase& c) {
   return residual;
 }
 
-/// The time settings of a first-order implicit steady run: `sweeps` sweeps, the CFL number
-/// ramped from cfl_start to cfl over `ramp` steps, at most max_steps, stopping at `orders`.
+/// The settings of a first-order implicit steady run: 6 sweeps a step, the CFL number ramped
+/// from cfl_start to cfl over `ramp` steps, at most max_steps, stopping at `orders`.
 void implicit_steady(dynamics::FlowCase& c, double cfl, double cfl_start, int ramp, int max_steps,
                      double orders) {
   c.numerics.order = 1;

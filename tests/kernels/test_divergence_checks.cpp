@@ -17,7 +17,7 @@ namespace {
 
 using Space = Kokkos::DefaultExecutionSpace;
 
-/// A 2-D workspace of n nodes with U = (1 + i/n, 0, 0, 2 + i/n) and, where given, changes.
+/// A 2-D workspace of n nodes with the state and residual arrays only.
 kernels::FlowWorkspace<2, Space> workspace(mesh::Index n) {
   kernels::FlowWorkspace<2, Space> w;
   w.conservative = decltype(w.conservative)("test::u", n);
@@ -25,6 +25,7 @@ kernels::FlowWorkspace<2, Space> workspace(mesh::Index n) {
   return w;
 }
 
+/// U = (1 + i/n, 0, 0, 2 + i/n), then change(i, U) at every node.
 template <class Change>
 void fill(const kernels::FlowWorkspace<2, Space>& w, mesh::Index n, const Change& change) {
   auto u = Kokkos::create_mirror_view(w.conservative);
