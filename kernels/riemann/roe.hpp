@@ -96,8 +96,10 @@ struct RoeFlux {
     const double a1 = mu[0] * (dp - roe.rho * c * dun) / (2.0 * c2);
     const double a3 = mu[1] * (dp + roe.rho * c * dun) / (2.0 * c2);
 
-    Conservative<Dim> f =
-        from_left ? euler_flux(left, n, gas, face_speed) : euler_flux(right, n, gas, face_speed);
+    // The upwind state chosen before its flux is formed: one Euler flux per face (the vector
+    // lanes of the edge-flux kernel would otherwise evaluate both and select).
+    const Primitive<Dim> upwind = from_left ? left : right;
+    Conservative<Dim> f = euler_flux(upwind, n, gas, face_speed);
     f.rho += a1 + a3;
     for (int k = 0; k < Dim; ++k) {
       f.m[k] += a1 * (roe.u[k] - c * face.normal[k]) + a3 * (roe.u[k] + c * face.normal[k]);
