@@ -7,7 +7,9 @@
 # paper's extrapolating Chimera, eq. (1). First order in space (docs/design.md: the
 # second-order steady iteration is open). A held start (steady implicit steps at alpha = 45
 # deg until the residual dropped 3 orders), then dual time stepping, 96 steps per period, with
-# the inner iterations' blocks formed at every iteration (frozen blocks diverge here), until
+# the inner iterations' blocks formed at every iteration (frozen blocks diverge here) and run
+# to 3 orders (at most 60; Cm_q + Cm_alphadot moved by 45% between 2 and 3 orders, see
+# docs/design.md, "Dual time on Chimera grids"), until
 # the response is periodic (motion.periodicity: the harmonics of the last period within 1% of
 # the period before's, every coefficient; about 6 periods, at most 8); `redyn run` writes
 # derivatives.json from the last 3 periods with Cm_alpha and Cm_q + Cm_alphadot, and
@@ -32,8 +34,8 @@ time:
   mode: unsteady
   unsteady_scheme: dual_time
   time_step: 0.8181230868723419
-  inner_iterations: 20
-  inner_tolerance: 2
+  inner_iterations: 60
+  inner_tolerance: 3
   inner_cfl: 20
   inner_jacobian: updated
   implicit_sweeps: 6

@@ -105,6 +105,7 @@ class ChimeraFlow {
       }
       build_shared_walls(zones);
     }
+    mark_coupled_nodes();
     for (auto& s : m_solvers) s->start_step();
     m_interface_reports.resize(m_interfaces.size());
     m_coverage_current.assign(m_interfaces.size(), false);
@@ -113,6 +114,24 @@ class ChimeraFlow {
     // once so that the first residual sees a consistent field.
     couple();
     reset_defects();
+  }
+
+  /// \brief The entries of the extrapolating interfaces, whose states eq. (1) sets, for each
+  ///        grid's implicit sweeps (FlowSolver::set_coupled_nodes).
+  void mark_coupled_nodes() {
+    std::vector<std::vector<Index>> nodes(m_solvers.size());
+    for (std::size_t i = 0; i < m_interfaces.size(); ++i) {
+      if (m_conservative[i]) continue;
+      const auto add = [&](const auto& side, std::size_t g) {
+        const auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), side.entry_nodes);
+        for (std::size_t q = 0; q < e.extent(0); ++q) nodes[g].push_back(e(q));
+      };
+      add(m_interfaces[i].side_a, m_sides[i][0]);
+      add(m_interfaces[i].side_b, m_sides[i][1]);
+    }
+    for (std::size_t g = 0; g < m_solvers.size(); ++g) {
+      if (!nodes[g].empty()) m_solvers[g]->set_coupled_nodes(nodes[g]);
+    }
   }
 
   std::size_t grid_count() const { return m_solvers.size(); }

@@ -367,6 +367,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
           if (body && !prescribed && k > 0) move_grids(body->transform());
           kernels::Wrench w;
           EquationNorms total(Dim + 2);
+          double counted = 0.0;
           inner_parts.clear();
           residual_timed([&] {
             for (std::size_t g = 0; g < grids; ++g) {
@@ -379,7 +380,8 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
             InnerReport& inner = inner_parts[g];
             inner.relaxed_nodes = flow.grid(g).solve_implicit().relaxed_nodes;
             report.relaxed_nodes += inner.relaxed_nodes;
-            const double n = static_cast<double>(flow.grid(g).node_count());
+            const double n = static_cast<double>(flow.grid(g).residual_norm_nodes(true));
+            counted += n;
             for (int v = 0; v < Dim + 2; ++v) total[v] += n * inner.residual[v] * inner.residual[v];
             if (std::find(loaded.begin(), loaded.end(), g) != loaded.end()) {
               for (int v = 0; v < 3; ++v) {
@@ -389,7 +391,7 @@ RunResult run_with(const FlowCase& c, const std::vector<mesh::PreparedZone>& zon
             }
           }
           couple();
-          for (double& x : total) x = std::sqrt(x / static_cast<double>(result.nodes));
+          for (double& x : total) x = counted > 0.0 ? std::sqrt(x / counted) : 0.0;
           ++inner_count;
           if (k == 0) {
             first = total[0];

@@ -495,6 +495,19 @@ class FlowSolver {
     if (dual) ++m_inner_count;
     return form;
   }
+  /// \brief Marks the nodes whose state a coupling sets after every update (Chimera eq. (1)
+  ///        entries): the implicit sweeps leave their corrections out of their neighbours'
+  ///        (kernels::ImplicitSmoother::coupled).
+  void set_coupled_nodes(const std::vector<Index>& nodes) {
+    Kokkos::View<int*, typename ExecSpace::memory_space> flags("implicit::coupled",
+                                                               m_mesh.node_count);
+    auto host = Kokkos::create_mirror_view(flags);
+    for (const Index i : nodes) host(i) = 1;
+    Kokkos::deep_copy(flags, host);
+    m_implicit.coupled = flags;
+    m_coupled_count = 0;
+    for (Index i = 0; i < m_mesh.node_count; ++i) m_coupled_count += host(i);
+  }
   void invert_implicit_blocks() {
     kernels::invert_implicit_diagonal(m_implicit, m_mesh.node_count);
   }
@@ -583,7 +596,7 @@ class FlowSolver {
             }
           });
     }
-    report.residual = residual_norms();
+    report.residual = residual_norms(true);
     return report;
   }
 
@@ -604,20 +617,34 @@ class FlowSolver {
     ++m_dual_steps;
   }
 
-  /// \brief L2 norm over nodes of R_i / V_i for each equation (deterministic).
-  EquationNorms residual_norms() const {
+  /// \brief How many nodes residual_norms(without_coupled) averages over.
+  Index residual_norm_nodes(bool without_coupled) const {
+    return without_coupled && m_implicit.coupled.extent(0) > 0 ? m_mesh.node_count - m_coupled_count
+                                                               : m_mesh.node_count;
+  }
+  /// \brief L2 norm over nodes of R_i / V_i for each equation (deterministic); without the
+  ///        coupled nodes (set_coupled_nodes()) when `without_coupled`: the dual-time inner
+  ///        iterations measure their convergence so, because the residual of an eq. (1) entry
+  ///        does not vanish at a converged non-matching interface (its state is the merged
+  ///        volume's average, not the one its own residual gives), as overset codes leave the
+  ///        interpolated fringe out of their residuals.
+  EquationNorms residual_norms(bool without_coupled = false) const {
     const auto r = m_work.residual;
     const auto v = m_mesh.dual_volumes;
+    const auto coupled = m_implicit.coupled;
+    const bool skip = without_coupled && coupled.extent(0) > 0;
     const auto sums = m_node_sum(
         "flow::residual_norm", 0, m_mesh.node_count,
         KOKKOS_LAMBDA(const Index i, double(&out)[nvar]) {
+          if (skip && coupled(i) != 0) return;
           for (int k = 0; k < nvar; ++k) {
             const double x = r(i, k) / v(i);
             out[k] += x * x;
           }
         });
+    const Index counted = residual_norm_nodes(without_coupled);
     EquationNorms norms(nvar);
-    for (int k = 0; k < nvar; ++k) norms[k] = std::sqrt(sums[k] / m_mesh.node_count);
+    for (int k = 0; k < nvar; ++k) norms[k] = counted > 0 ? std::sqrt(sums[k] / counted) : 0.0;
     return norms;
   }
 
@@ -1025,6 +1052,7 @@ class FlowSolver {
   bool m_fallback_kept = false;   ///< the persistent fallback holds nodes
   long long m_vacuum_floors = 0;  ///< node updates the fallback gave the vacuum floor
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
+  Index m_coupled_count = 0;    ///< nodes flagged in m_implicit.coupled
   double m_implicit_cfl = 1.0;  ///< CFL number of the last implicit step or inner iteration
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;

@@ -95,6 +95,15 @@ struct ImplicitSmoother {
   Kokkos::View<Index*, memory_space> twin_slot;
   /// Stored: the other node of each slot's edge (the sweeps' neighbour, without the edge).
   Kokkos::View<Index*, memory_space> slot_neighbour;
+  /// Nodes whose state a coupling sets after every update (1; empty: none): the common-surface
+  /// entries of eq. (1), which take the merged volume's average of both sides' corrected
+  /// states. Their neighbours' sweeps leave their corrections out (dU_j = 0), as implicit
+  /// overset schemes leave out the interpolated fringe (Benek, Buning & Steger, AIAA 85-1523):
+  /// the correction a sweep computes for such a node is not the change the coupling makes,
+  /// and at a non-matching interface it does not vanish when the iteration has converged (the
+  /// averaged states are not those the nodes' own residuals would give), so its neighbours
+  /// would converge to R_i = -sum_j O_ij dU_j instead of R_i = 0.
+  Kokkos::View<int*, memory_space> coupled;
   ImplicitOptions options;
   bool storage_allocated = false;  ///< allocate_implicit_storage() ran
 
@@ -500,6 +509,8 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
   constexpr double relative_step = detail::jacobian_relative_step;
   const auto neighbour_jacobian = s.neighbour_jacobian;
   const auto slot_neighbour = s.slot_neighbour;
+  const auto coupled = s.coupled;
+  const bool has_coupled = coupled.extent(0) > 0;
   fill_view<ExecSpace>(REDYN_LABEL("kernels::implicit_zero_correction"), du, 0.0);
   const int colours = static_cast<int>(s.colour_offsets.size()) - 1;
   for (int sweep = 0; sweep < 2 * s.options.sweeps; ++sweep) {
@@ -522,6 +533,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
               for (int v = 0; v < nvar; ++v) rhs[v] = -residual(i, v);
               for (Index p = node_edge_offsets(i); p < node_edge_offsets(i + 1); ++p) {
                 const Index j = slot_neighbour(p);
+                if (has_coupled && coupled(j) != 0) continue;
                 double dj[nvar];
                 for (int v = 0; v < nvar; ++v) dj[v] = du(j, v);
                 for (int r = 0; r < nvar; ++r) {
@@ -546,6 +558,7 @@ void implicit_solve(const mesh::DeviceMesh<Dim, ExecSpace>& mesh,
               const Index e = node_edges(p);
               const bool first = edge_nodes(e, 0) == i;
               const Index j = first ? edge_nodes(e, 1) : edge_nodes(e, 0);
+              if (has_coupled && coupled(j) != 0) continue;
               const Primitive<Dim> wj = load_primitive<Dim>(prim, j);
               double dj[nvar];
               double size = 0.0;  // largest |dU_j| relative to its variable's scale

@@ -304,6 +304,62 @@ TEST_CASE("stored off-diagonal blocks and matrix-free products give one correcti
   }
 }
 
+TEST_CASE("coupled nodes' corrections stay out of their neighbours' sweeps", "[unit]") {
+  // The eq. (1) entries of a Chimera interface (ImplicitSmoother::coupled): whatever their own
+  // residual, the corrections of every other node are the same bits, with stored blocks and
+  // matrix-free; without the flags the entries' residual reaches their neighbours.
+  SmoothStateCase sc = smooth_state_case("rectangle(nx=9,ny=7,type=mixed)", 0.05);
+  auto& [zone, dmesh, work] = sc;
+  const kernels::IdealGas gas{1.4};
+  auto residual = fill_sine_residual(sc);
+  const std::vector<kernels::PatchCondition<2>> patches = outflow_patches(zone, dmesh);
+  const mesh::NodeColouring colouring = mesh::colour_nodes(dmesh.node_count, zone.metrics.edges);
+  Kokkos::View<int*> coupled("test::coupled", dmesh.node_count);
+  auto flags = Kokkos::create_mirror_view(coupled);
+  for (mesh::Index i = 0; i < dmesh.node_count; i += 5) flags(i) = 1;
+  Kokkos::deep_copy(coupled, flags);
+  const kernels::RoeFlux flux;
+  for (const kernels::ImplicitJacobian jacobian :
+       {kernels::ImplicitJacobian::Stored, kernels::ImplicitJacobian::MatrixFree}) {
+    const auto correction = [&](bool with_flags, double coupled_scale) {
+      for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+        for (int v = 0; v < 4; ++v) {
+          const double r =
+              std::sin(1.0 + 3.0 * zone.zone.coordinates[i].x + v * zone.zone.coordinates[i].y);
+          residual(i, v) = flags(i) ? coupled_scale * r : r;
+        }
+      }
+      Kokkos::deep_copy(work.residual, residual);
+      kernels::ImplicitOptions options;
+      options.sweeps = 3;
+      options.jacobian = jacobian;
+      auto smoother = kernels::make_implicit_smoother(dmesh, colouring, patches, options);
+      if (with_flags) smoother.coupled = coupled;
+      kernels::assemble_implicit_diagonal(dmesh, work, smoother, flux, gas);
+      kernels::implicit_solve(dmesh, work, smoother, work.residual, flux, gas);
+      return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), smoother.correction);
+    };
+    const auto base = correction(true, 1.0);
+    const auto scaled = correction(true, 10.0);
+    const auto plain = correction(false, 1.0);
+    const auto plain_scaled = correction(false, 10.0);
+    mesh::Index other_changed = 0, coupled_changed = 0, plain_changed = 0;
+    for (mesh::Index i = 0; i < dmesh.node_count; ++i) {
+      for (int v = 0; v < 4; ++v) {
+        if (flags(i)) {
+          coupled_changed += base(i, v) != scaled(i, v) ? 1 : 0;
+        } else {
+          other_changed += base(i, v) != scaled(i, v) ? 1 : 0;
+          plain_changed += plain(i, v) != plain_scaled(i, v) ? 1 : 0;
+        }
+      }
+    }
+    CHECK(other_changed == 0);
+    CHECK(coupled_changed > 0);
+    CHECK(plain_changed > 0);
+  }
+}
+
 TEST_CASE("the colour sweeps give the bits of symmetric Gauss-Seidel over every colour", "[unit]") {
   // implicit_solve() leaves out the colour a half-sweep ends with at the start of the next
   // (its update would repeat the same values): against a host reference that updates every
