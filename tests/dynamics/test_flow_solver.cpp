@@ -134,6 +134,51 @@ TEMPLATE_LIST_TEST_CASE("a Sod step gives the same bits on every backend", "[uni
   check_same_bits(run(std::tuple_element_t<0, redyn::EnabledExecutionSpaces>()), run(TestType()));
 }
 
+TEST_CASE("the residual norms without the coupled nodes leave exactly those out", "[unit]") {
+  // residual_norms(true) averages R_i / V_i over the nodes not flagged by set_coupled_nodes()
+  // (the dual-time inner drop on Chimera grids); without flags it is residual_norms().
+  const mesh::PreparedZone zone = prepared("rectangle(nx=20,ny=4,type=mixed)");
+  const dynamics::FlowCase c = sod_case(zone.zone);
+  dynamics::FlowSolver<2, Kokkos::DefaultExecutionSpace, kernels::HllcFlux> solver(c, zone, {});
+  solver.step_local(0.5);
+  const dynamics::EquationNorms all = solver.residual_norms();
+  const auto same = [](const dynamics::EquationNorms& a, const dynamics::EquationNorms& b) {
+    for (int k = 0; k < 4; ++k) {
+      if (a[k] != b[k]) return false;
+    }
+    return true;
+  };
+  CHECK(same(solver.residual_norms(true), all));
+  CHECK(solver.residual_norm_nodes(true) == solver.node_count());
+  const auto r =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.workspace().residual);
+  const auto v =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.device_mesh().dual_volumes);
+  // The nodes with the largest density residual are the flagged ones (the Sod jump's).
+  std::vector<mesh::Index> flagged;
+  double largest = 0.0;
+  for (mesh::Index i = 0; i < solver.node_count(); ++i)
+    largest = std::max(largest, std::abs(r(i, 0) / v(i)));
+  for (mesh::Index i = 0; i < solver.node_count(); ++i) {
+    if (std::abs(r(i, 0) / v(i)) > 0.5 * largest) flagged.push_back(i);
+  }
+  REQUIRE(!flagged.empty());
+  solver.set_coupled_nodes(flagged);
+  CHECK(same(solver.residual_norms(), all));
+  CHECK(solver.residual_norm_nodes(true) ==
+        solver.node_count() - static_cast<mesh::Index>(flagged.size()));
+  double sum = 0.0;
+  mesh::Index counted = 0;
+  for (mesh::Index i = 0; i < solver.node_count(); ++i) {
+    if (std::find(flagged.begin(), flagged.end(), i) != flagged.end()) continue;
+    sum += (r(i, 0) / v(i)) * (r(i, 0) / v(i));
+    ++counted;
+  }
+  const double expected = std::sqrt(sum / counted);
+  CHECK(solver.residual_norms(true)[0] == Approx(expected).epsilon(1e-12));
+  CHECK(solver.residual_norms(true)[0] < all[0]);
+}
+
 TEST_CASE("a frozen limiter keeps its values while the state changes", "[unit]") {
   const std::string spec = "rectangle(nx=20,ny=4,type=mixed)";
   const mesh::PreparedZone zone = prepared(spec);
