@@ -8,7 +8,7 @@
 # second-order steady iteration is open). A held start (steady implicit steps at alpha = 45
 # deg until the residual dropped 3 orders), then dual time stepping, 96 steps per period, with
 # the inner iterations' blocks formed at every iteration (frozen blocks diverge here) and run
-# to 3 orders (at most 60; Cm_q + Cm_alphadot moved by 45% between 2 and 3 orders, see
+# at inner CFL 100 to 3 orders (at most 60; Cm_q + Cm_alphadot within 1% of a 4-order run's, see
 # docs/design.md, "Dual time on Chimera grids"), until
 # the response is periodic (motion.periodicity: the harmonics of the last period within 1% of
 # the period before's, every coefficient; about 6 periods, at most 8); `redyn run` writes
@@ -36,7 +36,7 @@ time:
   time_step: 0.8181230868723419
   inner_iterations: 60
   inner_tolerance: 3
-  inner_cfl: 20
+  inner_cfl: 100
   inner_jacobian: updated
   implicit_sweeps: 6
   end_time: 628.31853071795864
