@@ -486,9 +486,10 @@ class FlowSolver {
     const bool form = !dual || m_inner_count == 0 || m_case.time.inner_jacobian_updated;
     // Allocated at the first implicit step, so that an explicit run holds no implicit arrays.
     kernels::allocate_implicit_storage(m_implicit, m_mesh);
+    m_time_derivative_coefficient = dual ? m_bdf[0] / m_dual_dt : 0.0;
     if (form) {
       kernels::assemble_implicit_diagonal(m_mesh, m_work, m_implicit, m_flux, m_gas,
-                                          dual ? m_bdf[0] / m_dual_dt : 0.0, invert);
+                                          m_time_derivative_coefficient, invert);
     } else {
       kernels::update_implicit_slot_fluxes(m_mesh, m_work, m_implicit, m_flux, m_gas);
     }
@@ -514,12 +515,14 @@ class FlowSolver {
   /// \brief The uninverted blocks (after prepare_implicit_blocks(..., false)).
   const auto& implicit_blocks() const { return m_implicit.diagonal; }
 
-  /// \brief Sweeps, relaxed update, check, primitives; returns what the relaxation did.
-  kernels::CorrectionReport solve_implicit(double time_derivative_coefficient = 0.0) {
+  /// \brief Sweeps, relaxed update, check, primitives; returns what the relaxation did. The
+  ///        point-explicit step takes the dual-time term of the blocks prepare_implicit_blocks()
+  ///        last formed (0 for a steady step), whichever driver (single grid or Chimera) calls.
+  kernels::CorrectionReport solve_implicit() {
     kernels::implicit_solve(m_mesh, m_work, m_implicit, m_work.residual, m_flux, m_gas);
     const kernels::CorrectionReport correction =
         kernels::apply_implicit_correction(m_work, m_implicit, m_mesh.node_count, m_gas,
-                                           point_explicit_step(time_derivative_coefficient));
+                                           point_explicit_step(m_time_derivative_coefficient));
     check_state();
     kernels::compute_primitives(m_work, m_mesh.node_count, m_gas);
     return correction;
@@ -607,7 +610,7 @@ class FlowSolver {
     // iteration; forming them costs five flux evaluations per edge slot, the rest one), or
     // formed at every inner iteration (time.inner_jacobian: updated).
     prepare_implicit_blocks(true, true);
-    report.relaxed_nodes = solve_implicit(m_bdf[0] / m_dual_dt).relaxed_nodes;
+    report.relaxed_nodes = solve_implicit().relaxed_nodes;
   }
 
   /// \brief Accepts the iterate as U^{n+1}; the time advances by the step.
@@ -1054,6 +1057,8 @@ class FlowSolver {
   kernels::ImplicitSmoother<Dim, ExecSpace> m_implicit;
   Index m_coupled_count = 0;    ///< nodes flagged in m_implicit.coupled
   double m_implicit_cfl = 1.0;  ///< CFL number of the last implicit step or inner iteration
+  /// The dual-time term a0/dt of the last prepare_implicit_blocks() (0: steady step).
+  double m_time_derivative_coefficient = 0.0;
   std::vector<typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView> m_krylov_v, m_krylov_z;
   typename kernels::FlowWorkspace<Dim, ExecSpace>::StateView m_krylov_r0;
   std::vector<double> m_krylov_h, m_krylov_g, m_krylov_cs, m_krylov_sn, m_krylov_y;
