@@ -112,6 +112,13 @@ def check_bad_inputs(tmp):
                 fail(f"{args}: '{n}' not in {lines[0]!r}")
 
 
+def require_needles(line, needles):
+    """Every needle is a substring of `line`."""
+    for needle in needles:
+        if needle not in line:
+            fail(f"'{needle}' not in {line!r}")
+
+
 def failing_run(case, out, threads):
     """Runs `case` into `out`; it must exit 1 with one line on stderr, which is returned."""
     r = run("run", case, "-o", out, threads=threads)
@@ -143,10 +150,8 @@ output: {progress: never}
 """)
     out = os.path.join(tmp, "diverging")
     line = failing_run(case, out, threads=1)
-    for needle in ("redyn: error:", "diverging.yaml: step ", "non-physical state", "at node ",
-                   "(x = ", "last good solution is in"):
-        if needle not in line:
-            fail(f"'{needle}' not in {line!r}")
+    require_needles(line, ("redyn: error:", "diverging.yaml: step ", "non-physical state",
+                           "at node ", "(x = ", "last good solution is in"))
     with open(os.path.join(out, "summary.json")) as f:
         if json.load(f)["stop_reason"] != "diverged":
             fail("summary.json stop_reason is not 'diverged'")
@@ -195,9 +200,7 @@ def check_diverged_alike(case, tmp, name, needles):
     for threads in (1, 2):
         out = os.path.join(tmp, f"{name}{threads}")
         line = failing_run(case, out, threads=threads)
-        for needle in needles:
-            if needle not in line:
-                fail(f"'{needle}' not in {line!r}")
+        require_needles(line, needles)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         if summary["stop_reason"] != "diverged" or summary["iterations"] >= 100:
@@ -241,10 +244,8 @@ output: {progress: never}
     case = ramp_chimera_case(tmp, "growing_chimera",
                              "{mode: steady, cfl: 0.8, max_steps: 30, divergence_orders: 0.000001}")
     line = failing_run(case, os.path.join(tmp, "growing_chimera"), threads=1)
-    for needle in ("growing_chimera.yaml: step 2: ", "density residual rose",
-                   "the largest is at grid downstream, node ", "(x = 1.000000"):
-        if needle not in line:
-            fail(f"'{needle}' not in {line!r}")
+    require_needles(line, ("growing_chimera.yaml: step 2: ", "density residual rose",
+                           "the largest is at grid downstream, node ", "(x = 1.000000"))
 
 
 
@@ -276,10 +277,9 @@ output: {progress: never}
     case = ramp_chimera_case(tmp, "growing_state_chimera",
                              "{mode: steady, cfl: 0.8, max_steps: 100, divergence_growth_factor: 2}")
     line = failing_run(case, os.path.join(tmp, "growing_state_chimera"), threads=1)
-    for needle in ("growing_state_chimera.yaml: step ", "the density or total energy at grid ",
-                   ", node ", "time.divergence_growth_factor 2)"):
-        if needle not in line:
-            fail(f"'{needle}' not in {line!r}")
+    require_needles(line, ("growing_state_chimera.yaml: step ",
+                           "the density or total energy at grid ", ", node ",
+                           "time.divergence_growth_factor 2)"))
 
 
 with tempfile.TemporaryDirectory() as tmp:
